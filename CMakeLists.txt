@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(Tether VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the caller chose otherwise: students time this code.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Warnings are errors in CI (the CI environment sets CI=true).
+if(DEFINED ENV{CI})
+  set(tether_werror_default ON)
+else()
+  set(tether_werror_default OFF)
+endif()
+option(TETHER_WERROR "Treat compiler warnings as errors" ${tether_werror_default})
+option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TETHER_SANITIZER_SUITE "Add a test that builds and runs the suite under ASan+UBSan" ON)
+option(TETHER_BUILD_TESTS "Build the test suite" ON)
+
+add_library(tether_warnings INTERFACE)
+target_compile_options(tether_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(TETHER_WERROR)
+  target_compile_options(tether_warnings INTERFACE -Werror)
+endif()
+if(TETHER_SANITIZE)
+  target_compile_options(tether_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(tether_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the built-in scenes live; the sandbox also honours $TETHER_ASSETS.
+set(TETHER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(physics)
+add_subdirectory(sandbox)
+
+if(TETHER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+# The physics library: bodies, constraints, solvers, the world's step. No GL, no UI,
+# no file I/O.
+add_library(tether_physics
+  body/Shape.cpp
+  constraints/BallSocketConstraint.cpp
+  constraints/DistanceConstraint.cpp
+  constraints/RopeConstraint.cpp
+  solvers/GaussSeidelSolver.cpp
+  solvers/SolverFactory.cpp
+  world/World.cpp
+  world/Measures.cpp
+)
+target_include_directories(tether_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(tether_physics PUBLIC Eigen3::Eigen PRIVATE tether_warnings)
+
+# Scene files: JSON text <-> World. Parses text it is given; reading the file is the
+# caller's business.
+add_library(tether_scene
+  scene/SceneLoader.cpp
+  scene/ChainGenerator.cpp
+  scene/JsonFields.cpp
+)
+target_link_libraries(tether_scene PUBLIC tether_physics nlohmann_json::nlohmann_json
+  PRIVATE tether_warnings)

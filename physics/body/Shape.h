@@ -1,0 +1,44 @@
+#pragma once
+// Shapes a body can have, and the mass properties that follow from them.
+//
+// A shape is described in the body frame, centred on the centre of mass:
+//   box      half_extents (hx, hy[, hz])
+//   sphere   radius (a circle in 2D)
+//   capsule  radius r around the segment from (-l, 0[, 0]) to (l, 0[, 0]), l = half_length
+//   point    nothing: a particle with mass but no extent and no rotation
+
+#include "physics/math/Space.h"
+
+namespace tether {
+
+enum class ShapeType { Box, Sphere, Capsule, Point };
+
+template <int D>
+struct Shape {
+  using Vec = typename Space<D>::Vec;
+
+  ShapeType type = ShapeType::Point;
+  Vec halfExtents = Vec::Zero();  // Box
+  double radius = 0.0;            // Sphere, Capsule
+  double halfLength = 0.0;        // Capsule
+
+  static Shape box(const Vec& halfExtents) { return {ShapeType::Box, halfExtents, 0.0, 0.0}; }
+  static Shape sphere(double radius) { return {ShapeType::Sphere, Vec::Zero(), radius, 0.0}; }
+  static Shape capsule(double radius, double halfLength) {
+    return {ShapeType::Capsule, Vec::Zero(), radius, halfLength};
+  }
+  static Shape point() { return {}; }
+};
+
+// Area in 2D, volume in 3D (m^2 or m^3): mass = density * measure.
+template <int D>
+double shapeMeasure(const Shape<D>& shape);
+
+// Body-frame inverse inertia of a shape of the given mass about its centre of mass.
+// A point has none: its angular degrees of freedom are not modelled (inverse inertia 0).
+template <int D>
+typename Space<D>::LocalInverseInertia shapeInverseInertia(const Shape<D>& shape, double mass);
+
+const char* shapeTypeName(ShapeType type, int dimension);
+
+}  // namespace tether

@@ -1,0 +1,108 @@
+#pragma once
+// Row<D>: one scalar constraint equation, the whole contract between constraints and
+// solvers. A constraint writes rows; a solver reads and updates them.
+//
+//   C            position error of the row (metres or radians)
+//   J            Jacobian blocks [linearA, angularA, linearB, angularB], so that
+//                dC/dt = J v = linearA.vA + angularA.wA + linearB.vB + angularB.wB
+//   K            J M^-1 J^T, the row's "constraint mass" seen from lambda
+//   effectiveMass 1 / K (0 when no body can move along the row)
+//   bias         b, the velocity target term: the solver drives J v + b to 0
+//   lambda       accumulated impulse of the row in this (sub)step, clamped to
+//                [lower, upper]; the impulse it applies is J^T lambda
+//
+// The M^-1 J^T blocks are kept beside J so that applying an impulse is a few
+// multiply-adds, with no inertia look-ups in the solver's inner loop.
+
+#include <cmath>
+#include <limits>
+#include <span>
+
+#include "physics/body/Body.h"
+
+namespace tether {
+
+// What C must satisfy: an equality (rods, joints), C <= 0 (a rope is never longer than
+// its length: its lambda only pulls, lambda <= 0), or C >= 0 (a contact never
+// penetrates: its lambda only pushes, lambda >= 0).
+enum class RowKind { Equality, AtMostZero, AtLeastZero };
+
+template <int D>
+struct Row {
+  using S = Space<D>;
+  using Vec = typename S::Vec;
+  using Angular = typename S::Angular;
+
+  int bodyA = 0;
+  int bodyB = 0;
+
+  // J
+  Vec linearA = S::zeroVec();
+  Angular angularA = S::zeroAngular();
+  Vec linearB = S::zeroVec();
+  Angular angularB = S::zeroAngular();
+
+  // M^-1 J^T, block by block: the velocity change per unit of lambda.
+  Vec velocityPerImpulseA = S::zeroVec();
+  Angular angularVelocityPerImpulseA = S::zeroAngular();
+  Vec velocityPerImpulseB = S::zeroVec();
+  Angular angularVelocityPerImpulseB = S::zeroAngular();
+
+  RowKind kind = RowKind::Equality;
+  double C = 0.0;
+  double bias = 0.0;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  double effectiveMass = 0.0;
+  double lambda = 0.0;
+};
+
+// J v for the bodies' current velocities.
+template <int D>
+double jacobianTimesVelocity(const Row<D>& row, std::span<const Body<D>> bodies) {
+  using S = Space<D>;
+  const Body<D>& a = bodies[row.bodyA];
+  const Body<D>& b = bodies[row.bodyB];
+  return row.linearA.dot(a.linearVelocity) + S::dot(row.angularA, a.angularVelocity) +
+         row.linearB.dot(b.linearVelocity) + S::dot(row.angularB, b.angularVelocity);
+}
+
+// v += M^-1 J^T deltaLambda, for both bodies of the row.
+template <int D>
+void applyImpulse(const Row<D>& row, double deltaLambda, std::span<Body<D>> bodies) {
+  Body<D>& a = bodies[row.bodyA];
+  Body<D>& b = bodies[row.bodyB];
+  a.linearVelocity += row.velocityPerImpulseA * deltaLambda;
+  a.angularVelocity += row.angularVelocityPerImpulseA * deltaLambda;
+  b.linearVelocity += row.velocityPerImpulseB * deltaLambda;
+  b.angularVelocity += row.angularVelocityPerImpulseB * deltaLambda;
+}
+
+// Writes J for a point-to-point row along the unit world direction n between the anchor
+// of A (at arm rA from A's centre) and the anchor of B (arm rB):
+//   C grows as the anchors separate along n, so
+//   J = [-n, -(rA x n), n, (rB x n)]
+// then M^-1 J^T and the effective mass
+//   K = mA^-1 + (rA x n) . IA^-1 (rA x n) + mB^-1 + (rB x n) . IB^-1 (rB x n).
+template <int D>
+void setPointJacobian(Row<D>& row, std::span<const Body<D>> bodies, const typename Space<D>::Vec& rA,
+                      const typename Space<D>::Vec& rB, const typename Space<D>::Vec& n) {
+  using S = Space<D>;
+  row.linearA = -n;
+  row.angularA = -S::cross(rA, n);
+  row.linearB = n;
+  row.angularB = S::cross(rB, n);
+  const Body<D>& a = bodies[row.bodyA];
+  const Body<D>& b = bodies[row.bodyB];
+  row.velocityPerImpulseA = a.inverseMass * row.linearA;
+  row.angularVelocityPerImpulseA = S::apply(a.inverseInertiaWorld, row.angularA);
+  row.velocityPerImpulseB = b.inverseMass * row.linearB;
+  row.angularVelocityPerImpulseB = S::apply(b.inverseInertiaWorld, row.angularB);
+  const double K = row.linearA.dot(row.velocityPerImpulseA) +
+                   S::dot(row.angularA, row.angularVelocityPerImpulseA) +
+                   row.linearB.dot(row.velocityPerImpulseB) +
+                   S::dot(row.angularB, row.angularVelocityPerImpulseB);
+  row.effectiveMass = K > 0.0 ? 1.0 / K : 0.0;
+}
+
+}  // namespace tether

@@ -1,0 +1,360 @@
+#include "physics/scene/SceneLoader.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+
+#include "physics/constraints/BallSocketConstraint.h"
+#include "physics/constraints/DistanceConstraint.h"
+#include "physics/constraints/RopeConstraint.h"
+#include "physics/scene/ChainGenerator.h"
+#include "physics/scene/JsonFields.h"
+#include "physics/solvers/SolverFactory.h"
+
+namespace tether {
+
+namespace {
+
+using nlohmann::json;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+// Line and column of a byte offset, for JSON syntax errors.
+std::string lineAndColumn(std::string_view text, size_t byteOffset) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < std::min(byteOffset, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Constraint types the scene format names that later work will bring.
+const std::vector<std::string>& plannedConstraintTypes() {
+  static const std::vector<std::string> types = {"hinge", "weld", "spring"};
+  return types;
+}
+const std::vector<std::string>& constraintTypes() {
+  static const std::vector<std::string> types = {"distance", "rope", "ball_socket"};
+  return types;
+}
+
+template <int D>
+class SceneBuilder {
+ public:
+  using S = Space<D>;
+  using Vec = typename S::Vec;
+
+  explicit SceneBuilder(JsonFields& root) : root_(root) {}
+
+  World<D> build() {
+    World<D> world(readSettings());
+    GeneratedItems generated;
+    readGenerators(generated);
+
+    const json& bodies = root_.require("bodies", "an array of bodies [...]");
+    if (!bodies.is_array()) root_.failValue("bodies", "an array of bodies [...]", bodies);
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      addBody(world, bodies[i], "bodies[" + std::to_string(i) + "]");
+    }
+    for (const GeneratedItem& item : generated.bodies) addBody(world, item.value, item.path);
+
+    if (const json* constraints = root_.find("constraints")) {
+      if (!constraints->is_array()) {
+        root_.failValue("constraints", "an array of constraints [...]", *constraints);
+      }
+      for (size_t i = 0; i < constraints->size(); ++i) {
+        addConstraint(world, (*constraints)[i], "constraints[" + std::to_string(i) + "]",
+                      std::to_string(i + 1));
+      }
+    }
+    for (const GeneratedItem& item : generated.constraints) {
+      addConstraint(world, item.value, item.path, "");
+    }
+    return world;
+  }
+
+ private:
+  const std::string& file() const { return root_.file(); }
+
+  WorldSettings<D> readSettings() {
+    WorldSettings<D> settings;
+    settings.gravity = root_.vector<D>("gravity").value_or(Vec(-9.81 * Vec::Unit(1)));
+    settings.dt = root_.positive("dt").value_or(1.0 / 60.0);
+    if (const json* solverValue = root_.find("solver")) {
+      JsonFields solver(*solverValue, file(), "solver");
+      SolverSettings& s = settings.solver;
+      if (auto type = solver.string("type")) {
+        if (!makeSolver<D>(*type)) {
+          solver.failValue("type", "one of " + joined(availableSolvers()), *type);
+        }
+        s.type = *type;
+      }
+      s.iterations = solver.integer("iterations", 0).value_or(s.iterations);
+      s.substeps = solver.integer("substeps", 1).value_or(s.substeps);
+      s.beta = solver.inRange("beta", 0.0, 1.0).value_or(s.beta);
+      s.slop = solver.nonNegative("slop").value_or(s.slop);
+      s.warmStart = solver.boolean("warm_start").value_or(s.warmStart);
+      solver.rejectUnknownFields();
+    }
+    return settings;
+  }
+
+  void readGenerators(GeneratedItems& generated) {
+    const json* generators = root_.find("generators");
+    if (!generators) return;
+    if (!generators->is_array()) {
+      root_.failValue("generators", "an array of generators [...]", *generators);
+    }
+    for (size_t i = 0; i < generators->size(); ++i) {
+      JsonFields generator((*generators)[i], file(), "generators[" + std::to_string(i) + "]");
+      const std::string type = generator.string("type").value_or("");
+      if (type != "chain") generator.failValue("type", "\"chain\"", (*generators)[i].value("type", json()));
+      expandChain<D>(generator, generated);
+    }
+  }
+
+  Shape<D> readShape(JsonFields& body) {
+    JsonFields shape = body.object("shape");
+    const std::string type = shape.string("type").value_or("");
+    Shape<D> result;
+    auto requirePositive = [&](const char* key) {
+      auto x = shape.positive(key);
+      if (!x) shape.fail(key, std::string("missing; expected a positive number"));
+      return *x;
+    };
+    if (type == "box") {
+      auto halfExtents = shape.positiveVector<D>("half_extents");
+      if (!halfExtents) {
+        shape.fail("half_extents", "missing; expected " + std::to_string(D) + " positive numbers");
+      }
+      result = Shape<D>::box(*halfExtents);
+    } else if (type == "sphere" || type == "circle") {
+      result = Shape<D>::sphere(requirePositive("radius"));
+    } else if (type == "capsule") {
+      const double radius = requirePositive("radius");
+      result = Shape<D>::capsule(radius, requirePositive("half_length"));
+    } else if (type == "point") {
+      result = Shape<D>::point();
+    } else {
+      const json* given = shape.find("type");
+      shape.failValue("type", "one of box, sphere, circle, capsule, point", given ? *given : json());
+    }
+    shape.rejectUnknownFields();
+    return result;
+  }
+
+  // Exactly one of mass, inverse_mass, density or "static": true.
+  void readMass(JsonFields& fields, Body<D>& body) {
+    const bool isStatic = fields.boolean("static").value_or(false);
+    const auto mass = fields.positive("mass");
+    const auto inverseMass = fields.nonNegative("inverse_mass");
+    const auto density = fields.positive("density");
+    const int given = int(isStatic) + int(mass.has_value()) + int(inverseMass.has_value()) +
+                      int(density.has_value());
+    if (given != 1) {
+      fields.fail("", given == 0 ? "no mass: expected one of mass, inverse_mass, density or \"static\": true"
+                                 : "expected exactly one of mass, inverse_mass, density or \"static\": true");
+    }
+    if (isStatic) {
+      body.makeStatic();
+    } else if (mass) {
+      body.setMass(*mass);
+    } else if (inverseMass) {
+      body.setMass(*inverseMass > 0.0 ? 1.0 / *inverseMass : 0.0);  // 0 is static
+    } else {
+      const double measure = shapeMeasure(body.shape);
+      if (measure <= 0.0) {
+        fields.fail("density", "a point has no size, so density gives no mass; give mass instead");
+      }
+      body.setMass(*density * measure);
+    }
+  }
+
+  void addBody(World<D>& world, const json& value, const std::string& path) {
+    JsonFields fields(value, file(), path);
+    Body<D> body;
+    auto name = fields.string("name");
+    if (!name) fields.fail("name", "missing; expected a unique name");
+    body.name = *name;
+    if (world.findBody(body.name) >= 0) {
+      fields.failValue("name", "a name no other body has", body.name);
+    }
+    body.shape = readShape(fields);
+    auto position = fields.vector<D>("position");
+    if (!position) fields.fail("position", "missing; expected " + std::to_string(D) + " numbers");
+    body.position = *position;
+    body.rotation = readOrientation(fields);
+    body.linearVelocity = fields.vector<D>("linear_velocity").value_or(S::zeroVec());
+    body.angularVelocity = readAngular(fields, "angular_velocity");
+    body.linearDamping = fields.nonNegative("linear_damping").value_or(0.0);
+    body.angularDamping = fields.nonNegative("angular_damping").value_or(0.0);
+    body.friction = fields.nonNegative("friction").value_or(body.friction);
+    body.restitution = fields.inRange("restitution", 0.0, 1.0).value_or(body.restitution);
+    body.collides = fields.boolean("collides").value_or(body.collides);
+    readMass(fields, body);  // after rotation: the world inertia depends on it
+    fields.rejectUnknownFields();
+    world.addBody(std::move(body));
+  }
+
+  // 2D: an angle in radians; 3D: a quaternion [w, x, y, z] (normalised here).
+  typename S::Rotation readOrientation(JsonFields& fields) {
+    const json* value = fields.find("orientation");
+    if (!value) return S::identity();
+    if constexpr (D == 2) {
+      return *fields.number("orientation");
+    } else {
+      const std::string expected = "a quaternion [w, x, y, z] of 4 finite numbers, not all 0";
+      if (!value->is_array() || value->size() != 4) fields.failValue("orientation", expected, *value);
+      double q[4];
+      for (int k = 0; k < 4; ++k) {
+        if (!(*value)[size_t(k)].is_number()) fields.failValue("orientation", expected, *value);
+        q[k] = (*value)[size_t(k)].template get<double>();
+        if (!std::isfinite(q[k])) fields.failValue("orientation", expected, *value);
+      }
+      Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
+      if (!(rotation.norm() > 1e-12)) fields.failValue("orientation", expected, *value);
+      rotation.normalize();
+      return rotation;
+    }
+  }
+
+  // 2D: a number (about z); 3D: a vector.
+  typename S::Angular readAngular(JsonFields& fields, const char* key) {
+    if constexpr (D == 2) {
+      return fields.number(key).value_or(0.0);
+    } else {
+      return fields.vector<3>(key).value_or(S::zeroAngular());
+    }
+  }
+
+  int bodyIndex(World<D>& world, JsonFields& fields, const char* key) {
+    auto name = fields.string(key);
+    if (!name) fields.fail(key, "missing; expected the name of a body");
+    const int index = world.findBody(*name);
+    if (index < 0) fields.failValue(key, "the name of a body in this scene", *name);
+    return index;
+  }
+
+  // An unnamed constraint is called its type followed by defaultSuffix ("rope3").
+  void addConstraint(World<D>& world, const json& value, const std::string& path,
+                     const std::string& defaultSuffix) {
+    JsonFields fields(value, file(), path);
+    const std::string type = fields.string("type").value_or("");
+    if (std::find(plannedConstraintTypes().begin(), plannedConstraintTypes().end(), type) !=
+        plannedConstraintTypes().end()) {
+      fields.fail("type", "'" + type + "' constraints are not available yet (available: " +
+                              joined(constraintTypes()) + ")");
+    }
+    if (std::find(constraintTypes().begin(), constraintTypes().end(), type) ==
+        constraintTypes().end()) {
+      const json* given = fields.find("type");
+      fields.failValue("type", "one of " + joined(constraintTypes()), given ? *given : json());
+    }
+    const std::string name = fields.string("name").value_or(type + defaultSuffix);
+    for (const auto& existing : world.constraints()) {
+      if (existing->name() == name) fields.failValue("name", "a name no other constraint has", name);
+    }
+    const int a = bodyIndex(world, fields, "a");
+    const int b = bodyIndex(world, fields, "b");
+    if (a == b) fields.fail("b", "must be a different body from a");
+    const Body<D>& bodyA = world.bodies()[a];
+    const Body<D>& bodyB = world.bodies()[b];
+    if (bodyA.isStatic() && bodyB.isStatic()) {
+      fields.fail("", "joins two static bodies ('" + bodyA.name + "', '" + bodyB.name +
+                          "'): nothing can move");
+    }
+    fields.boolean("collide_connected");  // read (for contacts); no collision yet
+
+    Vec anchorA = S::zeroVec(), anchorB = S::zeroVec();
+    if (auto pivot = fields.vector<D>("pivot")) {
+      if (type != "ball_socket") fields.fail("pivot", "only ball_socket takes a pivot");
+      if (fields.has("anchor_a") || fields.has("anchor_b")) {
+        fields.fail("pivot", "give either pivot or anchor_a / anchor_b, not both");
+      }
+      // Local anchors that put both anchor points on the world pivot.
+      anchorA = S::rotate(inverse(bodyA.rotation), *pivot - bodyA.position);
+      anchorB = S::rotate(inverse(bodyB.rotation), *pivot - bodyB.position);
+    } else {
+      anchorA = fields.vector<D>("anchor_a").value_or(S::zeroVec());
+      anchorB = fields.vector<D>("anchor_b").value_or(S::zeroVec());
+    }
+    const double initialLength = (bodyB.worldPoint(anchorB) - bodyA.worldPoint(anchorA)).norm();
+    auto lengthField = [&](const char* key) {
+      auto length = fields.positive(key);
+      if (!length && !(initialLength > 0.0)) {
+        fields.fail(key, "missing, and the anchors start at the same point; expected a positive length");
+      }
+      return length.value_or(initialLength);
+    };
+
+    std::unique_ptr<Constraint<D>> constraint;
+    if (type == "distance") {
+      constraint = std::make_unique<DistanceConstraint<D>>(name, a, b, anchorA, anchorB,
+                                                           lengthField("length"));
+    } else if (type == "rope") {
+      constraint = std::make_unique<RopeConstraint<D>>(name, a, b, anchorA, anchorB,
+                                                       lengthField("max_length"));
+    } else {
+      constraint = std::make_unique<BallSocketConstraint<D>>(name, a, b, anchorA, anchorB);
+    }
+    fields.rejectUnknownFields();
+    world.addConstraint(std::move(constraint));
+  }
+
+  static double inverse(double angle) { return -angle; }
+  static Eigen::Quaterniond inverse(const Eigen::Quaterniond& q) { return q.conjugate(); }
+
+  JsonFields& root_;
+};
+
+}  // namespace
+
+Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
+  json document;
+  try {
+    document = json::parse(jsonText.begin(), jsonText.end());
+  } catch (const json::parse_error& e) {
+    std::string reason = e.what();
+    const auto colon = reason.rfind(": ");
+    if (colon != std::string::npos) reason = reason.substr(colon + 2);
+    throw SceneError(fileLabel, lineAndColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0),
+                     "invalid JSON: " + reason);
+  }
+  JsonFields root(document, fileLabel, "");
+
+  SceneInfo info;
+  const json* dimension = root.find("dimension");
+  if (!dimension) root.fail("dimension", "missing; expected 2 or 3");
+  if (!dimension->is_number_integer() || (*dimension != 2 && *dimension != 3)) {
+    root.failValue("dimension", "2 or 3", *dimension);
+  }
+  info.dimension = dimension->get<int>();
+  info.name = root.string("name").value_or(fileLabel);
+  if (const json* description = root.find("description")) {
+    if (!description->is_string()) root.failValue("description", "a string", *description);
+    info.description = description->get<std::string>();
+  }
+  info.duration = root.positive("duration");
+
+  auto finish = [&](auto world) {
+    root.rejectUnknownFields();
+    return Scene{info, std::move(world)};
+  };
+  if (info.dimension == 2) {
+    SceneBuilder<2> builder(root);
+    return finish(builder.build());
+  }
+  SceneBuilder<3> builder(root);
+  return finish(builder.build());
+}
+
+}  // namespace tether

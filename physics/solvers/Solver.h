@@ -1,0 +1,53 @@
+#pragma once
+// Solver<D>: the one interface every solver implements. The world calls it in phases
+// (see world/StepPhase.h), one call per phase, so a caller can stop between any two
+// iterations and read the rows:
+//
+//   prepare   rows have J, C, K from the constraints: set the bias b of each row
+//   warmStart apply the impulses the rows start with (lambda from the last substep)
+//   iterate   one iteration over all rows
+//
+// Virtual calls happen once per phase, never per row.
+
+#include <span>
+
+#include "physics/constraints/Row.h"
+#include "physics/solvers/Baumgarte.h"
+#include "physics/solvers/SolverSettings.h"
+
+namespace tether {
+
+template <int D>
+struct SolverContext {
+  std::span<Row<D>> rows;
+  std::span<Body<D>> bodies;
+  const SolverSettings& settings;
+  double h;  // substep length, seconds
+};
+
+template <int D>
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual const char* name() const = 0;
+
+  // Default stabilisation: Baumgarte with the settings' beta and slop.
+  virtual void prepare(SolverContext<D>& context) {
+    for (Row<D>& row : context.rows) {
+      row.bias = baumgarteBias(row.kind, row.C, context.settings.beta, context.settings.slop,
+                               context.h);
+    }
+  }
+
+  // Each row starts from the lambda it was given (the previous substep's when warm
+  // starting, 0 otherwise): apply J^T lambda so the velocities agree with it.
+  virtual void warmStart(SolverContext<D>& context) {
+    for (const Row<D>& row : context.rows) {
+      if (row.lambda != 0.0) applyImpulse(row, row.lambda, context.bodies);
+    }
+  }
+
+  virtual void iterate(SolverContext<D>& context) = 0;
+};
+
+}  // namespace tether

@@ -1,0 +1,37 @@
+#pragma once
+// The step as named phases (after Box2D v3's solver stages). Per substep h = dt / S:
+//
+//   IntegrateVelocities  v += h (g + F/m), damping, gyroscopic term (3D)
+//   BuildRows            each constraint writes its rows (J, C, K); the solver sets b
+//   WarmStart            rows start from last substep's lambda (or 0), J^T lambda applied
+//   SolveIteration       one solver iteration over all rows; repeated K times
+//   IntegratePositions   x += h v, rotation turned by h w (semi-implicit Euler)
+//   StoreImpulses        lambda kept for warm starting the next substep
+//
+// World::advancePhase() runs exactly one of these (one iteration for SolveIteration);
+// World::step() is the loop over them.
+
+namespace tether {
+
+enum class StepPhase {
+  IntegrateVelocities,
+  BuildRows,
+  WarmStart,
+  SolveIteration,
+  IntegratePositions,
+  StoreImpulses,
+};
+
+inline const char* stepPhaseName(StepPhase phase) {
+  switch (phase) {
+    case StepPhase::IntegrateVelocities: return "integrate_velocities";
+    case StepPhase::BuildRows: return "build_rows";
+    case StepPhase::WarmStart: return "warm_start";
+    case StepPhase::SolveIteration: return "solve";
+    case StepPhase::IntegratePositions: return "integrate_positions";
+    case StepPhase::StoreImpulses: return "store_impulses";
+  }
+  return "?";
+}
+
+}  // namespace tether

@@ -1,0 +1,226 @@
+#include "physics/world/World.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "physics/body/Gyroscopic.h"
+#include "physics/solvers/SolverFactory.h"
+
+namespace tether {
+
+namespace {
+
+template <int D>
+std::unique_ptr<Solver<D>> validatedSolver(const WorldSettings<D>& s) {
+  if (!(s.dt > 0.0) || !std::isfinite(s.dt)) {
+    throw std::invalid_argument("dt must be a positive number of seconds");
+  }
+  if (s.solver.substeps < 1) throw std::invalid_argument("substeps must be at least 1");
+  if (s.solver.iterations < 0) throw std::invalid_argument("iterations must be 0 or more");
+  auto solver = makeSolver<D>(s.solver.type);
+  if (!solver) throw std::invalid_argument("unknown solver '" + s.solver.type + "'");
+  return solver;
+}
+
+}  // namespace
+
+template <int D>
+World<D>::World(WorldSettings<D> settings)
+    : settings_(std::move(settings)), solver_(validatedSolver(settings_)) {}
+
+template <int D>
+World<D>::World(World&&) noexcept = default;
+template <int D>
+World<D>& World<D>::operator=(World&&) noexcept = default;
+template <int D>
+World<D>::~World() = default;
+
+template <int D>
+int World<D>::addBody(Body<D> body) {
+  body.updateWorldInertia();
+  bodies_.push_back(std::move(body));
+  return int(bodies_.size()) - 1;
+}
+
+template <int D>
+Constraint<D>& World<D>::addConstraint(std::unique_ptr<Constraint<D>> constraint) {
+  constraints_.push_back(std::move(constraint));
+  rowsLaidOut_ = false;
+  return *constraints_.back();
+}
+
+template <int D>
+int World<D>::findBody(std::string_view name) const {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i].name == name) return int(i);
+  }
+  return -1;
+}
+
+template <int D>
+void World<D>::setSettings(const WorldSettings<D>& settings) {
+  validatedSolver(settings);
+  pendingSettings_ = std::make_unique<WorldSettings<D>>(settings);
+  if (atStepStart()) applyPendingSettings();
+}
+
+template <int D>
+void World<D>::applyPendingSettings() {
+  if (!pendingSettings_) return;
+  if (pendingSettings_->dt != settings_.dt) {
+    timeBase_ = time();
+    stepsAtTimeBase_ = stepCount_;
+  }
+  if (pendingSettings_->solver.type != settings_.solver.type) {
+    solver_ = makeSolver<D>(pendingSettings_->solver.type);
+  }
+  settings_ = *pendingSettings_;
+  pendingSettings_.reset();
+}
+
+template <int D>
+void World<D>::step() {
+  do {
+    advancePhase();
+  } while (!atStepStart());
+}
+
+template <int D>
+void World<D>::advancePhase() {
+  switch (phase_) {
+    case StepPhase::IntegrateVelocities:
+      if (substep_ == 0) applyPendingSettings();
+      integrateVelocities(substepLength());
+      phase_ = StepPhase::BuildRows;
+      break;
+    case StepPhase::BuildRows:
+      buildRows(substepLength());
+      phase_ = StepPhase::WarmStart;
+      break;
+    case StepPhase::WarmStart: {
+      auto context = solverContext(substepLength());
+      solver_->warmStart(context);
+      iterationsDone_ = 0;
+      phase_ = settings_.solver.iterations > 0 ? StepPhase::SolveIteration
+                                               : StepPhase::IntegratePositions;
+      break;
+    }
+    case StepPhase::SolveIteration: {
+      auto context = solverContext(substepLength());
+      solver_->iterate(context);
+      if (++iterationsDone_ >= settings_.solver.iterations) phase_ = StepPhase::IntegratePositions;
+      break;
+    }
+    case StepPhase::IntegratePositions:
+      integratePositions(substepLength());
+      phase_ = StepPhase::StoreImpulses;
+      break;
+    case StepPhase::StoreImpulses:
+      storeImpulses();
+      if (++substep_ >= settings_.solver.substeps) {
+        substep_ = 0;
+        ++stepCount_;
+      }
+      phase_ = StepPhase::IntegrateVelocities;
+      break;
+  }
+}
+
+template <int D>
+SolverContext<D> World<D>::solverContext(double h) {
+  return SolverContext<D>{rows_, bodies_, settings_.solver, h};
+}
+
+// v += h (g + F / m),  w += h I^-1 tau,  then the gyroscopic term and damping
+// v *= 1 / (1 + h c) (Box2D's form: stable for any h c).
+template <int D>
+void World<D>::integrateVelocities(double h) {
+  using S = Space<D>;
+  for (Body<D>& body : bodies_) {
+    if (body.inverseMass > 0.0) {
+      body.linearVelocity += h * (settings_.gravity + body.inverseMass * body.force);
+      body.linearVelocity *= 1.0 / (1.0 + h * body.linearDamping);
+    }
+    if (body.rotates()) {
+      body.angularVelocity += h * S::apply(body.inverseInertiaWorld, body.torque);
+      applyGyroscopicTerm(body, h);
+      body.angularVelocity *= 1.0 / (1.0 + h * body.angularDamping);
+    }
+  }
+}
+
+template <int D>
+void World<D>::layOutRows() {
+  rowOffsets_.resize(constraints_.size());
+  int total = 0;
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    rowOffsets_[i] = total;
+    total += constraints_[i]->rowCount();
+  }
+  rows_.resize(size_t(total));
+  rowsLaidOut_ = true;
+}
+
+template <int D>
+void World<D>::buildRows(double h) {
+  if (!rowsLaidOut_) layOutRows();
+  const bool warm = settings_.solver.warmStart;
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    const Constraint<D>& constraint = *constraints_[i];
+    Row<D>* rows = rows_.data() + rowOffsets_[i];
+    constraint.buildRows(bodies_, rows);
+    for (int j = 0; j < constraint.rowCount(); ++j) {
+      rows[j].lambda = warm ? constraint.accumulatedImpulse()[j] : 0.0;
+    }
+  }
+  auto context = solverContext(h);
+  solver_->prepare(context);
+}
+
+// x += h v;  rotation turned by h w (semi-implicit Euler: the new velocity moves the pose).
+template <int D>
+void World<D>::integratePositions(double h) {
+  using S = Space<D>;
+  for (Body<D>& body : bodies_) {
+    body.position += h * body.linearVelocity;
+    if (body.rotates()) {
+      body.rotation = S::integrate(body.rotation, body.angularVelocity, h);
+      body.updateWorldInertia();
+    }
+  }
+}
+
+template <int D>
+void World<D>::storeImpulses() {
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    Constraint<D>& constraint = *constraints_[i];
+    const Row<D>* rows = rows_.data() + rowOffsets_[i];
+    for (int j = 0; j < constraint.rowCount(); ++j) {
+      constraint.accumulatedImpulse()[j] = rows[j].lambda;
+      const double before = substep_ == 0 ? 0.0 : constraint.lastStepImpulse()[j];
+      constraint.lastStepImpulse()[j] = before + rows[j].lambda;
+    }
+  }
+}
+
+template <int D>
+bool World<D>::isFinite() const {
+  using S = Space<D>;
+  for (const Body<D>& body : bodies_) {
+    if (!S::allFinite(body.position) || !S::allFinite(body.linearVelocity) ||
+        !S::allFinite(body.angularVelocity)) {
+      return false;
+    }
+    if constexpr (D == 2) {
+      if (!std::isfinite(body.rotation)) return false;
+    } else {
+      if (!body.rotation.coeffs().allFinite()) return false;
+    }
+  }
+  return true;
+}
+
+template class World<2>;
+template class World<3>;
+
+}  // namespace tether

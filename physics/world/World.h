@@ -1,0 +1,103 @@
+#pragma once
+// World<D>: bodies, constraints, the solver, and the step as named phases.
+//
+// step() advances the world by dt. advancePhase() advances it by one phase of the step
+// (one solver iteration during the solve), so a caller (the solver panel, the trace, a
+// test) can stop inside the solver and read every row; step() is nothing but the loop
+// over advancePhase(), so both give bit-identical results.
+
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "physics/body/Body.h"
+#include "physics/constraints/Constraint.h"
+#include "physics/solvers/Solver.h"
+#include "physics/world/StepPhase.h"
+
+namespace tether {
+
+template <int D>
+struct WorldSettings {
+  typename Space<D>::Vec gravity = Space<D>::zeroVec();
+  double dt = 1.0 / 60.0;
+  SolverSettings solver;
+};
+
+template <int D>
+class World {
+ public:
+  // Throws std::invalid_argument for settings no world can run (unknown solver,
+  // dt <= 0, fewer than 1 substep, negative iterations).
+  explicit World(WorldSettings<D> settings = {});
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  ~World();
+
+  // Returns the new body's index.
+  int addBody(Body<D> body);
+  Constraint<D>& addConstraint(std::unique_ptr<Constraint<D>> constraint);
+
+  std::span<Body<D>> bodies() { return bodies_; }
+  std::span<const Body<D>> bodies() const { return bodies_; }
+  std::span<const std::unique_ptr<Constraint<D>>> constraints() const { return constraints_; }
+  // -1 when there is no body of that name.
+  int findBody(std::string_view name) const;
+
+  const WorldSettings<D>& settings() const { return settings_; }
+  // Validated now (throws like the constructor). Applied at once between steps, else at
+  // the start of the next step, so a step never changes its settings half-way.
+  void setSettings(const WorldSettings<D>& settings);
+
+  // --- stepping ---------------------------------------------------------------------
+  void step();          // finish the current step (all of it, when between steps)
+  void advancePhase();  // run the phase at the cursor and move the cursor on
+
+  bool atStepStart() const { return phase_ == StepPhase::IntegrateVelocities && substep_ == 0; }
+  StepPhase phase() const { return phase_; }  // the phase advancePhase() runs next
+  int substep() const { return substep_; }    // 0-based substep within the step
+  int iterationsDone() const { return iterationsDone_; }  // in the current substep
+  long stepCount() const { return stepCount_; }           // whole steps completed
+  double time() const { return timeBase_ + double(stepCount_ - stepsAtTimeBase_) * settings_.dt; }
+  double substepLength() const { return settings_.dt / settings_.solver.substeps; }
+
+  // The rows of the current substep (valid after BuildRows).
+  std::span<const Row<D>> rows() const { return rows_; }
+  // Index of a constraint's first row in rows().
+  int rowOffset(int constraintIndex) const { return rowOffsets_[constraintIndex]; }
+  const Solver<D>& solver() const { return *solver_; }
+
+  // True when every body's pose and velocity is finite.
+  bool isFinite() const;
+
+ private:
+  void applyPendingSettings();
+  void layOutRows();
+  void integrateVelocities(double h);
+  void buildRows(double h);
+  void integratePositions(double h);
+  void storeImpulses();
+  SolverContext<D> solverContext(double h);
+
+  WorldSettings<D> settings_;
+  std::unique_ptr<WorldSettings<D>> pendingSettings_;
+  std::unique_ptr<Solver<D>> solver_;
+  std::vector<Body<D>> bodies_;
+  std::vector<std::unique_ptr<Constraint<D>>> constraints_;
+  std::vector<int> rowOffsets_;
+  std::vector<Row<D>> rows_;
+  bool rowsLaidOut_ = true;
+
+  StepPhase phase_ = StepPhase::IntegrateVelocities;
+  int substep_ = 0;
+  int iterationsDone_ = 0;
+  long stepCount_ = 0;
+  double timeBase_ = 0.0;  // time() = timeBase_ + (steps since) * dt, exact for fixed dt
+  long stepsAtTimeBase_ = 0;
+};
+
+extern template class World<2>;
+extern template class World<3>;
+
+}  // namespace tether

@@ -1,0 +1,24 @@
+#include "sandbox/MetricsWriter.h"
+
+#include "physics/world/Measures.h"
+#include "sandbox/NumberFormat.h"
+
+namespace tether::sandbox {
+
+void writeMetricsHeader(std::ostream& out) {
+  out << "step,time,max_error,rms_error,kinetic_energy,potential_energy,energy\n";
+}
+
+template <int D>
+void writeMetricsLine(std::ostream& out, const World<D>& world) {
+  const ConstraintErrorSummary errors = constraintErrors(world);
+  const double kinetic = kineticEnergy(world), potential = potentialEnergy(world);
+  out << world.stepCount() << ',' << formatNumber(world.time()) << ',' << formatNumber(errors.max)
+      << ',' << formatNumber(errors.rms) << ',' << formatNumber(kinetic) << ','
+      << formatNumber(potential) << ',' << formatNumber(kinetic + potential) << '\n';
+}
+
+template void writeMetricsLine<2>(std::ostream&, const World<2>&);
+template void writeMetricsLine<3>(std::ostream&, const World<3>&);
+
+}  // namespace tether::sandbox

@@ -47,8 +47,10 @@ int listCommand() {
 
 int main(int argc, char** argv) {
   CLI::App app{"Tether: a sandbox for watching constraint solvers work", "sandbox"};
-  app.require_subcommand(1);
-  app.failure_message(CLI::FailureMessage::simple);
+  app.require_subcommand(0, 1);
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("sandbox: ") + e.what() + " (see `sandbox --help`)\n";
+  });
 
   app.add_subcommand("list", "List the built-in scenes");
 
@@ -84,6 +86,9 @@ int main(int argc, char** argv) {
   snapshot->allow_extras();
   CLI::App* bench = app.add_subcommand("bench", "Speed against error (not yet available)");
   bench->allow_extras();
+  // Set after the subcommands so they do not inherit it: an unknown command is reported
+  // below by name, an unknown option of `run` is an error.
+  app.allow_extras();
 
   try {
     app.parse(argc, argv);
@@ -93,6 +98,17 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return exitUsage;
+  }
+
+  if (app.get_subcommands().empty()) {
+    const auto extras = app.remaining();
+    if (extras.empty()) {
+      std::cerr << app.help();
+    } else {
+      std::cerr << "sandbox: unknown command '" << extras.front()
+                << "' (commands: list, run, view, snapshot, bench; see `sandbox --help`)\n";
+    }
     return exitUsage;
   }
 

@@ -1,2 +1,51 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Physics: analytic references, conservation laws, finite differences.
+add_executable(physics_tests
+  physics/JacobianTest.cpp
+  physics/ShapeInertiaTest.cpp
+  physics/PendulumTest.cpp
+  physics/CatenaryTest.cpp
+  physics/RopeTest.cpp
+  physics/MomentumTest.cpp
+  physics/PlanarTest.cpp
+  physics/WarmStartTest.cpp
+  physics/DeterminismTest.cpp
+)
+target_include_directories(physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(physics_tests PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
+target_link_libraries(physics_tests PRIVATE tether_scene GTest::gtest_main tether_warnings)
+gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60)
+
+# Scene files: what loads, and the message for everything that must not.
+add_executable(scene_tests
+  scene/SceneLoaderTest.cpp
+  scene/SceneErrorTest.cpp
+  scene/BuiltinScenesTest.cpp
+)
+target_include_directories(scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(scene_tests PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
+target_link_libraries(scene_tests PRIVATE tether_scene GTest::gtest_main tether_warnings)
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+
+# The program as a user runs it: exit status, one-line messages, no half-written output.
+add_executable(cli_tests cli/CliTest.cpp)
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(cli_tests PRIVATE
+  SANDBOX_EXECUTABLE="$<TARGET_FILE:sandbox>"
+  BAD_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenes")
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main tether_warnings)
+add_dependencies(cli_tests sandbox)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+if(TETHER_SANITIZER_SUITE AND NOT TETHER_SANITIZE)
+  add_test(NAME sanitizers_asan_ubsan
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+      -DBINARY_DIR=${CMAKE_BINARY_DIR}/sanitize
+      -DWERROR=${TETHER_WERROR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSanitizerSuite.cmake)
+  set_tests_properties(sanitizers_asan_ubsan PROPERTIES TIMEOUT 1500)
+endif()

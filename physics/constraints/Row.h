@@ -67,6 +67,18 @@ double jacobianTimesVelocity(const Row<D>& row, std::span<const Body<D>> bodies)
          row.linearB.dot(b.linearVelocity) + S::dot(row.angularB, b.angularVelocity);
 }
 
+// The velocity residual of a row, |J v + b|, with the bounds taken into account: a row
+// held at a bound by the clamp (a slack rope, a separating contact) has no residual when
+// the solver would push it further past that bound.
+template <int D>
+double rowResidual(const Row<D>& row, std::span<const Body<D>> bodies) {
+  const double r = jacobianTimesVelocity(row, bodies) + row.bias;
+  // The solver's next delta lambda is -effectiveMass r.
+  if (row.lambda >= row.upper && r < 0.0) return 0.0;
+  if (row.lambda <= row.lower && r > 0.0) return 0.0;
+  return std::abs(r);
+}
+
 // v += M^-1 J^T deltaLambda, for both bodies of the row.
 template <int D>
 void applyImpulse(const Row<D>& row, double deltaLambda, std::span<Body<D>> bodies) {

@@ -161,6 +161,7 @@ class SceneBuilder {
     const int given = int(isStatic) + int(mass.has_value()) + int(inverseMass.has_value()) +
                       int(density.has_value());
     if (given != 1) {
+      fields.rejectUnknownFields();  // a misspelt "inverse_mas" explains a missing mass best
       fields.fail("", given == 0 ? "no mass: expected one of mass, inverse_mass, density or \"static\": true"
                                  : "expected exactly one of mass, inverse_mass, density or \"static\": true");
     }
@@ -328,6 +329,11 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw SceneError(fileLabel, lineAndColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0),
                      "invalid JSON: " + reason);
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    std::string reason = e.what();
+    const auto bracket = reason.find("] ");
+    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    throw SceneError(fileLabel, "", "invalid JSON: " + reason);
   }
   JsonFields root(document, fileLabel, "");
 

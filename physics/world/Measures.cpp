@@ -40,6 +40,13 @@ ConstraintErrorSummary constraintErrors(const World<D>& world) {
 }
 
 template <int D>
+double maxVelocityResidual(const World<D>& world) {
+  double residual = 0.0;
+  for (const Row<D>& row : world.rows()) residual = std::max(residual, rowResidual(row, world.bodies()));
+  return residual;
+}
+
+template <int D>
 double kineticEnergy(const World<D>& world) {
   using S = Space<D>;
   double energy = 0.0;
@@ -87,6 +94,8 @@ typename Space<D>::Angular angularMomentum(const World<D>& world) {
 
 template ConstraintErrorSummary constraintErrors<2>(const World<2>&);
 template ConstraintErrorSummary constraintErrors<3>(const World<3>&);
+template double maxVelocityResidual<2>(const World<2>&);
+template double maxVelocityResidual<3>(const World<3>&);
 template double kineticEnergy<2>(const World<2>&);
 template double kineticEnergy<3>(const World<3>&);
 template double potentialEnergy<2>(const World<2>&);

@@ -13,6 +13,10 @@ struct ConstraintErrorSummary {
 template <int D>
 ConstraintErrorSummary constraintErrors(const World<D>& world);
 
+// max over the current rows of the velocity residual |J v + b| (see rowResidual).
+template <int D>
+double maxVelocityResidual(const World<D>& world);
+
 // Sum over bodies of 1/2 m |v|^2 + 1/2 w . I w (joules).
 template <int D>
 double kineticEnergy(const World<D>& world);

@@ -131,20 +131,24 @@ SolverContext<D> World<D>::solverContext(double h) {
   return SolverContext<D>{rows_, bodies_, settings_.solver, h};
 }
 
-// v += h (g + F / m),  w += h I^-1 tau,  then the gyroscopic term and damping
-// v *= 1 / (1 + h c) (Box2D's form: stable for any h c).
+// Damping first, v *= 1 / (1 + h c) (implicit in c, so stable for any h c), then
+// v += h (g + F / m) and w += h I^-1 tau, then the gyroscopic term (3D).
+// Damping the velocity the body had, before gravity adds its impulse, keeps a body at
+// rest exactly at rest: its constraints carry its whole weight, lambda = m g h, as in
+// the static answer. (Damping after adding gravity, as Box2D does, would let damping
+// carry a fraction h c / (1 + h c) of the weight.)
 template <int D>
 void World<D>::integrateVelocities(double h) {
   using S = Space<D>;
   for (Body<D>& body : bodies_) {
     if (body.inverseMass > 0.0) {
-      body.linearVelocity += h * (settings_.gravity + body.inverseMass * body.force);
       body.linearVelocity *= 1.0 / (1.0 + h * body.linearDamping);
+      body.linearVelocity += h * (settings_.gravity + body.inverseMass * body.force);
     }
     if (body.rotates()) {
+      body.angularVelocity *= 1.0 / (1.0 + h * body.angularDamping);
       body.angularVelocity += h * S::apply(body.inverseInertiaWorld, body.torque);
       applyGyroscopicTerm(body, h);
-      body.angularVelocity *= 1.0 / (1.0 + h * body.angularDamping);
     }
   }
 }

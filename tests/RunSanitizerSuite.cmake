@@ -1,0 +1,17 @@
+# Configures, builds and runs the test suite with ASan + UBSan in its own build folder.
+# Any sanitizer report fails the run (-fno-sanitize-recover=all, halt_on_error).
+set(ENV{ASAN_OPTIONS} "detect_leaks=1:halt_on_error=1:abort_on_error=1")
+set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
+
+function(run_step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "sanitizer suite: '${ARGN}' failed (${result})")
+  endif()
+endfunction()
+
+run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTETHER_SANITIZE=ON -DTETHER_SANITIZER_SUITE=OFF
+  -DTETHER_WERROR=${WERROR})
+run_step(${CMAKE_COMMAND} --build ${BINARY_DIR} -j 2)
+run_step(${CMAKE_CTEST_COMMAND} --test-dir ${BINARY_DIR} --output-on-failure -j 2)

@@ -1,0 +1,243 @@
+// The sandbox program as a user runs it: exit status, one clear line on stderr naming
+// the file and the field, and no output file (not even a half-written one) on failure.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string readAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int lineCount(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("tether_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& arguments) {
+    const std::string command = std::string(SANDBOX_EXECUTABLE) + " " + arguments + " >" +
+                                (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
+    const int raw = std::system(command.c_str());
+    Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readAll(dir_ / "stdout.txt"),
+             readAll(dir_ / "stderr.txt")};
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return r;
+  }
+
+  std::vector<std::string> filesInDir() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+struct BadScene {
+  const char* file;
+  const char* field;  // what the message must name
+};
+
+const BadScene badScenes[] = {
+    {"bad_json.json", "line 5"},
+    {"empty_file.json", "invalid JSON"},
+    {"not_an_object.json", "(top level)"},
+    {"missing_dimension.json", "dimension"},
+    {"bad_dimension.json", "dimension"},
+    {"wrong_vector_length.json", "bodies[1].position"},
+    {"nan_in_vector.json", "bodies[0].position"},
+    {"overflow_in_vector.json", "1e999"},
+    {"negative_mass.json", "bodies[1].mass"},
+    {"negative_inverse_mass.json", "bodies[0].inverse_mass"},
+    {"no_mass.json", "bodies[0]"},
+    {"two_masses.json", "bodies[0]"},
+    {"density_of_point.json", "bodies[0].density"},
+    {"duplicate_body_name.json", "bodies[2].name"},
+    {"duplicate_constraint_name.json", "constraints[1].name"},
+    {"zero_dt.json", "dt"},
+    {"negative_duration.json", "duration"},
+    {"unknown_shape_type.json", "bodies[0].shape.type"},
+    {"box_without_half_extents.json", "bodies[0].shape.half_extents"},
+    {"zero_radius.json", "bodies[0].shape.radius"},
+    {"unknown_constraint_type.json", "constraints[0].type"},
+    {"planned_constraint_type.json", "constraints[0].type"},
+    {"unknown_body_name.json", "constraints[0].b"},
+    {"constraint_to_itself.json", "constraints[0].b"},
+    {"two_static_bodies.json", "constraints[0]"},
+    {"negative_length.json", "constraints[0].length"},
+    {"unknown_solver.json", "solver.type"},
+    {"zero_substeps.json", "solver.substeps"},
+    {"fractional_iterations.json", "solver.iterations"},
+    {"beta_out_of_range.json", "solver.beta"},
+    {"warm_start_not_bool.json", "solver.warm_start"},
+    {"misspelled_field.json", "bodies[0].inverse_mas"},
+    {"zero_quaternion.json", "bodies[0].orientation"},
+    {"bodies_not_array.json", "bodies"},
+    {"generator_bad_template.json", "generators[0].body.mass"},
+    {"generator_zero_count.json", "generators[0].count"},
+};
+
+TEST_F(Cli, EveryMalformedSceneGetsOneMessageAndNoOutput) {
+  int checked = 0;
+  for (const BadScene& bad : badScenes) {
+    const std::string scene = std::string(BAD_SCENE_DIR) + "/" + bad.file;
+    const Result r = run("run " + scene + " --state-out " + (dir_ / "state.json").string() + " --metrics " +
+                         (dir_ / "metrics.csv").string());
+    const std::string label = std::string("run ") + bad.file;
+    EXPECT_EQ(r.status, 1) << label << ": " << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << label << ": " << r.err;
+    EXPECT_NE(r.err.find(scene), std::string::npos) << label << " does not name the file: " << r.err;
+    EXPECT_NE(r.err.find(bad.field), std::string::npos) << label << " does not name " << bad.field << ": " << r.err;
+    EXPECT_TRUE(filesInDir().empty()) << label << " left output behind";
+    ++checked;
+  }
+  // Every file in the folder is in the table.
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(BAD_SCENE_DIR)) ++files;
+  EXPECT_EQ(checked, files);
+}
+
+// The run subcommand goes first in these argument lists.
+TEST_F(Cli, RunWritesStateAndMetrics) {
+  const fs::path state = dir_ / "state.json", metrics = dir_ / "metrics.csv";
+  const Result r = run("run pendulum --steps 10 --state-out " + state.string() + " --metrics " + metrics.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const auto json = nlohmann::json::parse(readAll(state));
+  EXPECT_EQ(json["scene"], "pendulum");
+  EXPECT_EQ(json["dimension"], 2);
+  EXPECT_EQ(json["steps"], 10);
+  EXPECT_DOUBLE_EQ(json["time"].get<double>(), 10 * 0.004166666666666667);
+  ASSERT_EQ(json["bodies"].size(), 2u);
+  EXPECT_EQ(json["bodies"][0]["name"], "pivot");
+  EXPECT_EQ(json["bodies"][1]["name"], "bob");
+  EXPECT_EQ(json["bodies"][1]["position"].size(), 2u);
+  EXPECT_TRUE(json["bodies"][1]["orientation"].is_number());
+  ASSERT_EQ(json["constraints"].size(), 1u);
+  EXPECT_EQ(json["constraints"][0]["name"], "rod");
+  EXPECT_EQ(json["constraints"][0]["type"], "distance");
+  EXPECT_LT(json["constraints"][0]["impulse"].get<double>(), 0.0);  // the rod holds the bob up
+  EXPECT_TRUE(json["energy"]["kinetic"].get<double>() > 0.0);
+  const std::string csv = readAll(metrics);
+  EXPECT_EQ(lineCount(csv), 1 + 11);  // header, step 0, steps 1..10
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "step,time,max_error,rms_error,kinetic_energy,potential_energy,energy");
+}
+
+TEST_F(Cli, RunOverridesAndThreeDimensionalState) {
+  const fs::path state = dir_ / "bridge.json";
+  const Result r = run("run seed_rope_bridge --time 0.5 --iterations 4 --beta 0.2 --warm-start off --state-out " +
+                       state.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto json = nlohmann::json::parse(readAll(state));
+  EXPECT_EQ(json["steps"], 60);  // 0.5 s at 120 Hz
+  EXPECT_EQ(json["solver"]["iterations"], 4);
+  EXPECT_EQ(json["solver"]["warm_start"], false);
+  EXPECT_EQ(json["bodies"].size(), 12u);
+  EXPECT_EQ(json["bodies"][2]["name"], "link1");
+  EXPECT_EQ(json["bodies"][2]["orientation"].size(), 4u);
+  EXPECT_EQ(json["constraints"].size(), 11u);
+  EXPECT_EQ(json["constraints"][10]["name"], "rod11");
+}
+
+TEST_F(Cli, SameRunTwiceGivesIdenticalFiles) {
+  const fs::path a = dir_ / "a.json", b = dir_ / "b.json";
+  ASSERT_EQ(run("run hanging_chain --steps 120 --state-out " + a.string()).status, 0);
+  ASSERT_EQ(run("run hanging_chain --steps 120 --state-out " + b.string()).status, 0);
+  EXPECT_EQ(readAll(a), readAll(b));
+}
+
+TEST_F(Cli, ListShowsEveryBuiltinScene) {
+  const Result r = run("list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* id : {"seed_rope_bridge", "pendulum", "hanging_chain", "stretched_chain", "ninja_rope_swing"}) {
+    EXPECT_NE(r.out.find(id), std::string::npos) << id;
+  }
+  EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;
+}
+
+void expectOneLineError(const Result& r, int status, const std::string& mentions) {
+  EXPECT_EQ(r.status, status) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(mentions), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, MissingSceneFile) {
+  expectOneLineError(run("run no_such_scene.json"), 1, "no_such_scene.json");
+  expectOneLineError(run("run no_such_builtin"), 1, "sandbox list");
+}
+
+TEST_F(Cli, UnwritableOutputFailsBeforeRunningAndWritesNothing) {
+  expectOneLineError(run("run pendulum --state-out /nonexistent_dir/state.json"), 1, "/nonexistent_dir/state.json");
+  expectOneLineError(run("run pendulum --metrics " + dir_.string()), 1, "is a directory");
+  // Metrics writable, state not: neither appears.
+  const fs::path metrics = dir_ / "m.csv";
+  expectOneLineError(run("run pendulum --metrics " + metrics.string() + " --state-out /nonexistent_dir/s.json"), 1,
+                     "/nonexistent_dir/s.json");
+  EXPECT_TRUE(filesInDir().empty());
+}
+
+TEST_F(Cli, FailedRunLeavesAnExistingFileUntouched) {
+  const fs::path state = dir_ / "state.json";
+  std::ofstream(state) << "previous results\n";
+  const Result r = run(std::string("run ") + BAD_SCENE_DIR + "/negative_mass.json --state-out " + state.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(readAll(state), "previous results\n");
+  EXPECT_EQ(filesInDir().size(), 1u);
+}
+
+TEST_F(Cli, BadOptionValues) {
+  expectOneLineError(run("run pendulum --dt 0"), 1, "--dt");
+  expectOneLineError(run("run pendulum --dt nan"), 1, "--dt");
+  expectOneLineError(run("run pendulum --substeps 0"), 1, "--substeps");
+  expectOneLineError(run("run pendulum --beta 2"), 1, "--beta");
+  expectOneLineError(run("run pendulum --solver magic"), 1, "magic");
+  expectOneLineError(run("run pendulum --warm-start maybe"), 2, "--warm-start");
+  expectOneLineError(run("run pendulum --steps 10 --time 1"), 2, "--time");
+  expectOneLineError(run("run pendulum --steps ten"), 2, "--steps");
+  expectOneLineError(run("run pendulum --bogus 3"), 2, "--bogus");
+  expectOneLineError(run("fly"), 2, "fly");
+}
+
+TEST_F(Cli, CommandsStillToComeSaySoAndFail) {
+  expectOneLineError(run("view pendulum"), 1, "not yet available");
+  expectOneLineError(run("snapshot pendulum --out x.png"), 1, "not yet available");
+  expectOneLineError(run("bench --quick"), 1, "not yet available");
+  expectOneLineError(run("run pendulum --trace " + (dir_ / "t.csv").string()), 1, "not yet available");
+  expectOneLineError(run("run pendulum --frames " + dir_.string()), 1, "not yet available");
+  EXPECT_TRUE(filesInDir().empty());
+}
+
+}  // namespace

@@ -1,0 +1,67 @@
+// The same scene and settings give bit-identical results run to run, and stepping phase
+// by phase gives exactly what step() gives.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "tests/support/SceneFiles.h"
+
+namespace tether {
+namespace {
+
+template <int D>
+bool bitIdentical(const World<D>& a, const World<D>& b) {
+  if (a.bodies().size() != b.bodies().size()) return false;
+  for (size_t i = 0; i < a.bodies().size(); ++i) {
+    const Body<D>& x = a.bodies()[i];
+    const Body<D>& y = b.bodies()[i];
+    if (std::memcmp(x.position.data(), y.position.data(), sizeof(double) * D) != 0) return false;
+    if (std::memcmp(x.linearVelocity.data(), y.linearVelocity.data(), sizeof(double) * D) != 0) return false;
+    if (std::memcmp(&x.rotation, &y.rotation, sizeof x.rotation) != 0) return false;
+    if (std::memcmp(&x.angularVelocity, &y.angularVelocity, sizeof x.angularVelocity) != 0) return false;
+  }
+  for (size_t i = 0; i < a.constraints().size(); ++i) {
+    if (a.constraints()[i]->accumulatedImpulse() != b.constraints()[i]->accumulatedImpulse()) return false;
+  }
+  return true;
+}
+
+TEST(Determinism, SameRunTwiceIsBitIdentical) {
+  for (const char* id : {"hanging_chain", "seed_rope_bridge"}) {
+    Scene first = testing::loadBuiltinScene(id);
+    Scene second = testing::loadBuiltinScene(id);
+    std::visit(
+        [&](auto& a) {
+          auto& b = std::get<std::decay_t<decltype(a)>>(second.world);
+          for (int i = 0; i < 300; ++i) {
+            a.step();
+            b.step();
+          }
+          EXPECT_TRUE(bitIdentical(a, b)) << id;
+        },
+        first.world);
+  }
+}
+
+TEST(Determinism, PhaseByPhaseEqualsStep) {
+  Scene stepped = testing::loadBuiltinScene("hanging_chain");
+  Scene phased = testing::loadBuiltinScene("hanging_chain");
+  World<2>& a = std::get<World<2>>(stepped.world);
+  World<2>& b = std::get<World<2>>(phased.world);
+  int phases = 0;
+  for (int i = 0; i < 100; ++i) {
+    a.step();
+    do {
+      b.advancePhase();
+      ++phases;
+    } while (!b.atStepStart());
+  }
+  EXPECT_TRUE(bitIdentical(a, b));
+  // 5 phases plus one per iteration, per substep.
+  EXPECT_EQ(phases, 100 * (5 + a.settings().solver.iterations));
+  EXPECT_EQ(a.stepCount(), b.stepCount());
+}
+
+}  // namespace
+}  // namespace tether

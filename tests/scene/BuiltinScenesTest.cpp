@@ -1,0 +1,56 @@
+// The built-in scenes load, run, and carry the numbers they claim to.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "physics/constraints/DistanceConstraint.h"
+#include "tests/support/SceneFiles.h"
+
+namespace tether {
+namespace {
+
+TEST(BuiltinScenes, EveryBuiltinSceneLoadsAndRunsFinite) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TETHER_ASSET_DIR) + "/scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string path = entry.path().string();
+    Scene scene = loadScene(testing::readFile(path), path);
+    std::visit(
+        [&](auto& world) {
+          for (int i = 0; i < 120; ++i) world.step();
+          EXPECT_TRUE(world.isFinite()) << path;
+        },
+        scene.world);
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 5);
+}
+
+TEST(BuiltinScenes, SeedRopeBridgeHasTheTutorialsNumbers) {
+  // BridgeConstraintTest: cubeSize 8, invCubeMass 5, numLinks 10, maxDistance 30,
+  // cubeDistance 20, startPos (500, 500, 500), the far end at (numLinks + 2) * 20.
+  const Scene scene = testing::loadBuiltinScene("seed_rope_bridge");
+  const World<3>& world = std::get<World<3>>(scene.world);
+  const auto bodies = world.bodies();
+  ASSERT_EQ(bodies.size(), 12u);
+  const Eigen::Vector3d start(500, 500, 500);
+  EXPECT_EQ(bodies[world.findBody("start")].position, start);
+  EXPECT_EQ(bodies[world.findBody("end")].position, start + Eigen::Vector3d(12 * 20, 0, 0));
+  EXPECT_TRUE(bodies[world.findBody("start")].isStatic());
+  EXPECT_TRUE(bodies[world.findBody("end")].isStatic());
+  for (int i = 0; i < 10; ++i) {
+    const Body<3>& link = bodies[world.findBody("link" + std::to_string(i + 1))];
+    EXPECT_EQ(link.position, start + Eigen::Vector3d((i + 1) * 20, 0, 0));
+    EXPECT_EQ(link.inverseMass, 5.0);
+    EXPECT_EQ(link.shape.halfExtents, Eigen::Vector3d(8, 8, 8));
+  }
+  ASSERT_EQ(world.constraints().size(), 11u);
+  for (const auto& constraint : world.constraints()) {
+    EXPECT_EQ(dynamic_cast<const DistanceConstraint<3>&>(*constraint).length(), 30.0);
+  }
+  EXPECT_EQ(world.settings().solver.iterations, 10);
+}
+
+}  // namespace
+}  // namespace tether

@@ -1,0 +1,84 @@
+// Error messages from the loader itself: the exact field path, the file label, and a
+// sentence saying what was expected.
+
+#include <gtest/gtest.h>
+
+#include "physics/scene/SceneLoader.h"
+
+namespace tether {
+namespace {
+
+SceneError errorFrom(const std::string& text) {
+  try {
+    loadScene(text, "scene.json");
+  } catch (const SceneError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return SceneError("", "", "");
+}
+
+const char* const twoBodies = R"("bodies": [
+  { "name": "pin", "shape": { "type": "point" }, "position": [0, 0], "static": true },
+  { "name": "bob", "shape": { "type": "point" }, "position": [1, 0], "mass": 1 } ])";
+
+TEST(SceneError, NamesFileFieldAndExpectation) {
+  const SceneError e = errorFrom(R"({ "dimension": 2, "bodies": [
+    { "name": "bob", "shape": { "type": "point" }, "position": [1, 0, 2], "mass": 1 } ] })");
+  EXPECT_EQ(e.file(), "scene.json");
+  EXPECT_EQ(e.field(), "bodies[0].position");
+  EXPECT_STREQ(e.what(),
+               "scene.json: bodies[0].position: expected an array of 2 numbers (dimension is 2), got [1,0,2]");
+}
+
+TEST(SceneError, JsonSyntaxErrorsGiveLineAndColumn) {
+  const SceneError e = errorFrom("{\n  \"dimension\": 2,\n  \"bodies\": [}\n");
+  EXPECT_EQ(e.field(), "line 3, column 14");
+  EXPECT_NE(std::string(e.what()).find("invalid JSON"), std::string::npos);
+}
+
+TEST(SceneError, UnknownBodyNameIsNamed) {
+  const SceneError e = errorFrom(std::string(R"({ "dimension": 2, )") + twoBodies +
+                                 R"(, "constraints": [ { "type": "rope", "a": "pin", "b": "Bob", "max_length": 1 } ] })");
+  EXPECT_EQ(e.field(), "constraints[0].b");
+  EXPECT_NE(std::string(e.what()).find("\"Bob\""), std::string::npos);
+}
+
+TEST(SceneError, UnknownFieldsAreRejectedAtEveryLevel) {
+  EXPECT_EQ(errorFrom(std::string(R"({ "dimension": 2, "gravty": [0, 1], )") + twoBodies + "}").field(), "gravty");
+  EXPECT_EQ(errorFrom(std::string(R"({ "dimension": 2, "solver": { "iteration": 3 }, )") + twoBodies + "}").field(),
+            "solver.iteration");
+  EXPECT_EQ(errorFrom(R"({ "dimension": 2, "bodies": [
+    { "name": "b", "shape": { "type": "point", "radius": 1 }, "position": [0, 0], "mass": 1 } ] })").field(),
+            "bodies[0].shape.radius");
+  EXPECT_EQ(errorFrom(std::string(R"({ "dimension": 2, )") + twoBodies +
+                      R"(, "constraints": [ { "type": "rope", "a": "pin", "b": "bob", "length": 1 } ] })")
+                .field(),
+            "constraints[0].length");
+}
+
+TEST(SceneError, PivotOnlyForBallSocket) {
+  EXPECT_EQ(errorFrom(std::string(R"({ "dimension": 2, )") + twoBodies +
+                      R"(, "constraints": [ { "type": "distance", "a": "pin", "b": "bob", "pivot": [0, 0] } ] })")
+                .field(),
+            "constraints[0].pivot");
+}
+
+TEST(SceneError, GeneratorTemplateMayNotSetGeneratedFields) {
+  const SceneError e = errorFrom(R"({ "dimension": 2, "bodies": [],
+    "generators": [ { "type": "chain", "count": 2, "first_position": [0, 0], "spacing": [1, 0],
+                      "body": { "name": "x", "shape": { "type": "point" }, "mass": 1 },
+                      "joint": { "type": "distance" } } ] })");
+  EXPECT_EQ(e.field(), "generators[0].body.name");
+}
+
+TEST(SceneError, ChainJointWithNoLengthAtCoincidentAnchors) {
+  const SceneError e = errorFrom(R"({ "dimension": 2, "bodies": [],
+    "generators": [ { "type": "chain", "count": 2, "first_position": [0, 0], "spacing": [0, 0],
+                      "body": { "shape": { "type": "point" }, "mass": 1 },
+                      "joint": { "type": "distance" } } ] })");
+  EXPECT_EQ(e.field(), "generators[0].joint.length");
+}
+
+}  // namespace
+}  // namespace tether

@@ -1,0 +1,30 @@
+#pragma once
+// Loading the built-in scenes from assets/scenes for tests.
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "physics/scene/SceneLoader.h"
+
+namespace tether::testing {
+
+inline std::string builtinScenePath(const std::string& id) {
+  return std::string(TETHER_ASSET_DIR) + "/scenes/" + id + ".json";
+}
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline Scene loadBuiltinScene(const std::string& id) {
+  const std::string path = builtinScenePath(id);
+  return loadScene(readFile(path), path);
+}
+
+}  // namespace tether::testing

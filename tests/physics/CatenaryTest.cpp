@@ -82,8 +82,8 @@ TEST(Catenary, SeedRopeBridgeSettlesIntoExactCatenary) {
     EXPECT_NEAR(p.z(), 0.0, 1e-9);
     worst = std::max(worst, (Eigen::Vector2d(p.x(), p.y()) - exact.nodes[size_t(i)]).norm());
   }
-  // Within a millionth of the rod length of the exact rest shape.
-  EXPECT_LT(worst, 1e-6 * 30.0);
+  // Within a ten-millionth of the rod length of the exact rest shape.
+  EXPECT_LT(worst, 1e-7 * 30.0);
   EXPECT_LT(constraintErrors(world).max, 1e-6 * 30.0);
   // At rest each rod's impulse per step is its tension times dt; the horizontal part of
   // the first rod's tension is H.

@@ -56,7 +56,7 @@ double simulatedPeriod(double theta0, double dt, int periods) {
 TEST(Pendulum, PeriodAt10DegreesMatchesExactPeriod) {
   const double theta0 = 10.0 * std::numbers::pi / 180.0;
   const double exact = exactPeriod(1.0, 9.81, theta0);
-  EXPECT_NEAR(simulatedPeriod(theta0, 1.0 / 600.0, 5), exact, 1e-3 * exact);
+  EXPECT_NEAR(simulatedPeriod(theta0, 1.0 / 600.0, 5), exact, 3e-4 * exact);
 }
 
 TEST(Pendulum, PeriodAt90DegreesMatchesExactPeriod) {
@@ -65,7 +65,7 @@ TEST(Pendulum, PeriodAt90DegreesMatchesExactPeriod) {
   // The large-amplitude period is 18% longer than the small-angle 2 pi sqrt(L/g): a
   // solver that got the small-angle answer would fail here.
   ASSERT_GT(exact, 1.17 * 2.0 * std::numbers::pi * std::sqrt(1.0 / 9.81));
-  EXPECT_NEAR(simulatedPeriod(theta0, 1.0 / 600.0, 5), exact, 1e-3 * exact);
+  EXPECT_NEAR(simulatedPeriod(theta0, 1.0 / 600.0, 5), exact, 3e-4 * exact);
 }
 
 TEST(Pendulum, PeriodErrorShrinksWithTheStep) {

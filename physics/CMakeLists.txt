@@ -3,8 +3,6 @@
 add_library(tether_physics
   body/Shape.cpp
   constraints/BallSocketConstraint.cpp
-  constraints/DistanceConstraint.cpp
-  constraints/RopeConstraint.cpp
   solvers/GaussSeidelSolver.cpp
   solvers/SolverFactory.cpp
   world/World.cpp

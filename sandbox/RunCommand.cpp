@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -17,7 +18,11 @@
 
 namespace tether::sandbox {
 
+namespace fs = std::filesystem;
+
 namespace {
+
+constexpr long maxSteps = 1'000'000'000'000L;
 
 void rejectUnavailable(const RunOptions& options) {
   if (!options.trace.empty()) {
@@ -28,6 +33,11 @@ void rejectUnavailable(const RunOptions& options) {
   }
   if (!options.video.empty()) {
     throw CommandError("--video: rendering video is not yet available (no renderer yet)");
+  }
+  std::error_code ec;
+  if (!options.stateOut.empty() && !options.metrics.empty() &&
+      fs::weakly_canonical(options.stateOut, ec) == fs::weakly_canonical(options.metrics, ec)) {
+    throw CommandError("--state-out and --metrics name the same file '" + options.stateOut + "'");
   }
 }
 
@@ -82,7 +92,12 @@ long stepsToRun(const RunOptions& o, const SceneInfo& info, double dt) {
   }
   // Whole steps covering the duration (a duration that is a whole number of steps up to
   // round-off, such as 10 s at 1/60 s, is exactly that number).
-  return long(std::ceil(duration / dt - 1e-9));
+  const double steps = std::ceil(duration / dt - 1e-9);
+  if (!(steps <= double(maxSteps))) {
+    throw CommandError("--time: " + formatNumber(duration) + " s at dt " + formatNumber(dt) +
+                       " s is more than " + std::to_string(maxSteps) + " steps");
+  }
+  return std::max(0L, long(steps));
 }
 
 template <int D>

@@ -1,8 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A GoogleTest executable over the scene library, registered with CTest test by test.
+function(tether_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_definitions(${name} PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
+  target_link_libraries(${name} PRIVATE tether_scene GTest::gtest_main tether_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 # Physics: analytic references, conservation laws, finite differences.
-add_executable(physics_tests
+tether_test_suite(physics_tests
   physics/JacobianTest.cpp
   physics/ShapeInertiaTest.cpp
   physics/PendulumTest.cpp
@@ -13,21 +22,13 @@ add_executable(physics_tests
   physics/WarmStartTest.cpp
   physics/DeterminismTest.cpp
 )
-target_include_directories(physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(physics_tests PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
-target_link_libraries(physics_tests PRIVATE tether_scene GTest::gtest_main tether_warnings)
-gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60)
 
 # Scene files: what loads, and the message for everything that must not.
-add_executable(scene_tests
+tether_test_suite(scene_tests
   scene/SceneLoaderTest.cpp
   scene/SceneErrorTest.cpp
   scene/BuiltinScenesTest.cpp
 )
-target_include_directories(scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(scene_tests PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
-target_link_libraries(scene_tests PRIVATE tether_scene GTest::gtest_main tether_warnings)
-gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
 add_executable(cli_tests cli/CliTest.cpp)

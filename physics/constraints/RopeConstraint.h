@@ -9,32 +9,36 @@
 // may close at most the slack in one step), so that a rope that snaps taut within a step
 // is caught in that step, and a rope that stays slack gets lambda = 0 from the clamp.
 
-#include "physics/constraints/Constraint.h"
+#include <algorithm>
+
+#include "physics/constraints/AnchorDistance.h"
 
 namespace tether {
 
 template <int D>
-class RopeConstraint final : public Constraint<D> {
+class RopeConstraint final : public AnchorDistanceConstraint<D> {
  public:
   using Vec = typename Space<D>::Vec;
 
-  RopeConstraint(std::string name, int bodyA, int bodyB, Vec anchorA, Vec anchorB,
-                 double maxLength);
+  RopeConstraint(std::string name, int bodyA, int bodyB, Vec anchorA, Vec anchorB, double maxLength)
+      : AnchorDistanceConstraint<D>(std::move(name), bodyA, bodyB, std::move(anchorA),
+                                    std::move(anchorB), maxLength) {}
 
   const char* typeName() const override { return "rope"; }
-  int rowCount() const override { return 1; }
-  void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const override;
-  void evaluate(std::span<const Body<D>> bodies, double* C) const override;
+  void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const override {
+    this->buildDistanceRow(bodies, rows[0]);
+    rows[0].kind = RowKind::AtMostZero;
+    rows[0].upper = 0.0;  // pull only
+  }
   // Only a stretched rope is in error: max(C, 0).
-  double positionError(std::span<const Body<D>> bodies) const override;
+  double positionError(std::span<const Body<D>> bodies) const override {
+    double C = 0.0;
+    this->evaluate(bodies, &C);
+    return std::max(C, 0.0);
+  }
 
-  double maxLength() const { return maxLength_; }
-  void setMaxLength(double maxLength) { maxLength_ = maxLength; }
-
- private:
-  Vec anchorA_;
-  Vec anchorB_;
-  double maxLength_;
+  double maxLength() const { return this->length(); }
+  void setMaxLength(double maxLength) { this->setLength(maxLength); }
 };
 
 }  // namespace tether

@@ -228,6 +228,9 @@ TEST_F(Cli, BadOptionValues) {
   expectOneLineError(run("run pendulum --steps 10 --time 1"), 2, "--time");
   expectOneLineError(run("run pendulum --steps ten"), 2, "--steps");
   expectOneLineError(run("run pendulum --bogus 3"), 2, "--bogus");
+  expectOneLineError(run("run pendulum --time 1e300"), 1, "--time");
+  expectOneLineError(run("run pendulum --state-out " + (dir_ / "x").string() + " --metrics " + (dir_ / "." / "x").string()),
+                     1, "same file");
   expectOneLineError(run("fly"), 2, "fly");
 }
 

@@ -182,7 +182,8 @@ TEST_F(Cli, SameRunTwiceGivesIdenticalFiles) {
 TEST_F(Cli, ListShowsEveryBuiltinScene) {
   const Result r = run("list");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* id : {"seed_rope_bridge", "pendulum", "hanging_chain", "stretched_chain", "ninja_rope_swing"}) {
+  for (const char* id : {"seed_rope_bridge", "rope_bridge_si", "pendulum", "hanging_chain", "stretched_chain",
+                         "ninja_rope_swing"}) {
     EXPECT_NE(r.out.find(id), std::string::npos) << id;
   }
   EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;

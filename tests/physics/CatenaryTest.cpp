@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "physics/constraints/DistanceConstraint.h"
 #include "physics/world/Measures.h"
 #include "tests/support/SceneFiles.h"
 
@@ -59,39 +60,56 @@ TEST(Catenary, ExactSolutionIsConsistent) {
   }
 }
 
-TEST(Catenary, SeedRopeBridgeSettlesIntoExactCatenary) {
-  Scene scene = testing::loadBuiltinScene("seed_rope_bridge");
+// Runs a built-in bridge scene (bodies start, link1..linkN, end; rods of one length)
+// for the given time and compares its rest shape with the exact discrete catenary.
+void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds) {
+  Scene scene = testing::loadBuiltinScene(sceneId);
   World<3>& world = std::get<World<3>>(scene.world);
   const auto bodies = world.bodies();
   const int start = world.findBody("start"), end = world.findBody("end");
   ASSERT_GE(start, 0);
   ASSERT_GE(end, 0);
+  const int links = int(world.constraints().size()) - 1;
+  const double rodLength = dynamic_cast<const DistanceConstraint<3>&>(*world.constraints()[0]).length();
   const Eigen::Vector3d origin = bodies[start].position;
+  const Eigen::Vector3d spanDirection = (bodies[end].position - origin).normalized();
   const double span = (bodies[end].position - origin).norm();
   const double linkMass = 1.0 / bodies[world.findBody("link1")].inverseMass;
   const double g = world.settings().gravity.norm();
-  EXPECT_DOUBLE_EQ(linkMass, 0.2);  // the tutorial's inverse mass 5
-  EXPECT_DOUBLE_EQ(span, 240.0);
+  ASSERT_NEAR(spanDirection.dot(world.settings().gravity), 0.0, 1e-12) << "a level bridge";
 
-  for (int i = 0; i < 120 * 120; ++i) world.step();  // 120 s at the scene's 120 Hz
+  const long steps = std::lround(seconds / world.settings().dt);
+  for (long i = 0; i < steps; ++i) world.step();
 
-  const Catenary exact = exactDiscreteCatenary(10, linkMass * g, 30.0, span);
+  const Catenary exact = exactDiscreteCatenary(links, linkMass * g, rodLength, span);
+  const Eigen::Vector3d down = world.settings().gravity.normalized();
   double worst = 0;
-  for (int i = 1; i <= 10; ++i) {
+  for (int i = 1; i <= links; ++i) {
     const Eigen::Vector3d p = bodies[world.findBody("link" + std::to_string(i))].position - origin;
-    EXPECT_NEAR(p.z(), 0.0, 1e-9);
-    worst = std::max(worst, (Eigen::Vector2d(p.x(), p.y()) - exact.nodes[size_t(i)]).norm());
+    const Eigen::Vector2d inPlane(p.dot(spanDirection), -p.dot(down));
+    EXPECT_NEAR((p - inPlane.x() * spanDirection + inPlane.y() * down).norm(), 0.0, 1e-9) << "stays in its plane";
+    worst = std::max(worst, (inPlane - exact.nodes[size_t(i)]).norm());
   }
   // Within a ten-millionth of the rod length of the exact rest shape.
-  EXPECT_LT(worst, 1e-7 * 30.0);
-  EXPECT_LT(constraintErrors(world).max, 1e-6 * 30.0);
+  EXPECT_LT(worst, 1e-7 * rodLength) << sceneId;
+  EXPECT_LT(constraintErrors(world).max, 1e-7 * rodLength) << sceneId;
   // At rest each rod's impulse per step is its tension times dt; the horizontal part of
   // the first rod's tension is H.
   const auto& rod1 = *world.constraints()[0];
   const Eigen::Vector3d direction = (bodies[world.findBody("link1")].position - origin).normalized();
   const double tension = -rod1.lastStepImpulse()[0] / world.settings().dt;
-  EXPECT_NEAR(std::abs(tension * direction.x()), exact.horizontalTension,
-              1e-6 * exact.horizontalTension);
+  EXPECT_NEAR(tension * direction.dot(spanDirection), exact.horizontalTension,
+              1e-6 * exact.horizontalTension) << sceneId;
+}
+
+TEST(Catenary, SeedRopeBridgeSettlesIntoExactCatenary) {
+  // The tutorial's own numbers: inverse mass 5, rods of 30, ends 240 apart, 120 Hz.
+  checkBridgeSettlesIntoCatenary("seed_rope_bridge", 120.0);
+}
+
+TEST(Catenary, SiRopeBridgeSettlesIntoExactCatenary) {
+  // Other numbers: 0.2 kg, rods of 3 m, ends 24 m apart, 60 Hz.
+  checkBridgeSettlesIntoCatenary("rope_bridge_si", 120.0);
 }
 
 }  // namespace

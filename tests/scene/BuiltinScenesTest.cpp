@@ -24,7 +24,7 @@ TEST(BuiltinScenes, EveryBuiltinSceneLoadsAndRunsFinite) {
         scene.world);
     ++scenes;
   }
-  EXPECT_GE(scenes, 5);
+  EXPECT_GE(scenes, 6);
 }
 
 TEST(BuiltinScenes, SeedRopeBridgeHasTheTutorialsNumbers) {

@@ -50,3 +50,11 @@ if(TETHER_SANITIZER_SUITE AND NOT TETHER_SANITIZE)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSanitizerSuite.cmake)
   set_tests_properties(sanitizers_asan_ubsan PROPERTIES TIMEOUT 1500)
 endif()
+
+# Micro-benchmarks (built, not run by ctest).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(step_bench bench/StepBench.cpp)
+  target_include_directories(step_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(step_bench PRIVATE tether_physics benchmark::benchmark tether_warnings)
+endif()

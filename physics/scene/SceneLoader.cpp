@@ -167,16 +167,31 @@ class SceneBuilder {
     }
     if (isStatic) {
       body.makeStatic();
-    } else if (mass) {
-      body.setMass(*mass);
+      return;
+    }
+    const char* key = mass ? "mass" : inverseMass ? "inverse_mass" : "density";
+    double bodyMass = 0.0;
+    if (mass) {
+      bodyMass = *mass;
     } else if (inverseMass) {
-      body.setMass(*inverseMass > 0.0 ? 1.0 / *inverseMass : 0.0);  // 0 is static
+      if (*inverseMass == 0.0) {  // 0 is static, as in the tutorial
+        body.makeStatic();
+        return;
+      }
+      bodyMass = 1.0 / *inverseMass;
     } else {
       const double measure = shapeMeasure(body.shape);
       if (measure <= 0.0) {
         fields.fail("density", "a point has no size, so density gives no mass; give mass instead");
       }
-      body.setMass(*density * measure);
+      bodyMass = *density * measure;
+    }
+    body.setMass(bodyMass);
+    // Extreme values (a mass of 1e-320, a density of 1e308) must not turn into an
+    // infinite inverse mass or a silently static body.
+    if (!std::isfinite(bodyMass) || !std::isfinite(body.inverseMass) || body.inverseMass == 0.0 ||
+        !Space<D>::allFinite(typename S::Angular(body.inverseInertiaLocal))) {
+      fields.failValue(key, "a mass (and inertia) a double can hold and invert", *fields.find(key));
     }
   }
 

@@ -82,3 +82,19 @@ TEST(SceneError, ChainJointWithNoLengthAtCoincidentAnchors) {
 
 }  // namespace
 }  // namespace tether
+
+namespace tether {
+namespace {
+
+TEST(SceneError, MassesADoubleCannotInvert) {
+  auto scene = [](const std::string& massField) {
+    return R"({ "dimension": 3, "bodies": [ { "name": "b", "shape": { "type": "box", "half_extents": [1e200, 1e200, 1e200] },
+               "position": [0, 0, 0], )" + massField + " } ] }";
+  };
+  EXPECT_EQ(errorFrom(scene(R"("mass": 1e-320)")).field(), "bodies[0].mass");
+  EXPECT_EQ(errorFrom(scene(R"("density": 1e300)")).field(), "bodies[0].density");
+  EXPECT_EQ(errorFrom(scene(R"("inverse_mass": 1e-320)")).field(), "bodies[0].inverse_mass");
+}
+
+}  // namespace
+}  // namespace tether

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <unordered_set>
 
 #include "physics/constraints/BallSocketConstraint.h"
 #include "physics/constraints/DistanceConstraint.h"
@@ -276,8 +277,8 @@ class SceneBuilder {
       fields.failValue("type", "one of " + joined(constraintTypes()), given ? *given : json());
     }
     const std::string name = fields.string("name").value_or(type + defaultSuffix);
-    for (const auto& existing : world.constraints()) {
-      if (existing->name() == name) fields.failValue("name", "a name no other constraint has", name);
+    if (!constraintNames_.insert(name).second) {
+      fields.failValue("name", "a name no other constraint has", name);
     }
     const int a = bodyIndex(world, fields, "a");
     const int b = bodyIndex(world, fields, "b");
@@ -330,6 +331,7 @@ class SceneBuilder {
   static Eigen::Quaterniond inverse(const Eigen::Quaterniond& q) { return q.conjugate(); }
 
   JsonFields& root_;
+  std::unordered_set<std::string> constraintNames_;
 };
 
 }  // namespace

@@ -38,12 +38,16 @@ World<D>::~World() = default;
 template <int D>
 int World<D>::addBody(Body<D> body) {
   body.updateWorldInertia();
+  const int index = int(bodies_.size());
+  bodyIndexByName_.emplace(body.name, index);
   bodies_.push_back(std::move(body));
-  return int(bodies_.size()) - 1;
+  return index;
 }
 
 template <int D>
 Constraint<D>& World<D>::addConstraint(std::unique_ptr<Constraint<D>> constraint) {
+  // The rows of the step under way were laid out for the constraints it started with.
+  if (!atStepStart()) throw std::logic_error("constraints can only be added between steps");
   constraints_.push_back(std::move(constraint));
   rowsLaidOut_ = false;
   return *constraints_.back();
@@ -51,10 +55,8 @@ Constraint<D>& World<D>::addConstraint(std::unique_ptr<Constraint<D>> constraint
 
 template <int D>
 int World<D>::findBody(std::string_view name) const {
-  for (size_t i = 0; i < bodies_.size(); ++i) {
-    if (bodies_[i].name == name) return int(i);
-  }
-  return -1;
+  const auto found = bodyIndexByName_.find(std::string(name));
+  return found == bodyIndexByName_.end() ? -1 : found->second;
 }
 
 template <int D>

@@ -8,7 +8,9 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "physics/body/Body.h"
@@ -37,6 +39,7 @@ class World {
 
   // Returns the new body's index.
   int addBody(Body<D> body);
+  // Between steps only (throws std::logic_error inside a step).
   Constraint<D>& addConstraint(std::unique_ptr<Constraint<D>> constraint);
 
   std::span<Body<D>> bodies() { return bodies_; }
@@ -84,6 +87,7 @@ class World {
   std::unique_ptr<WorldSettings<D>> pendingSettings_;
   std::unique_ptr<Solver<D>> solver_;
   std::vector<Body<D>> bodies_;
+  std::unordered_map<std::string, int> bodyIndexByName_;  // first body of each name
   std::vector<std::unique_ptr<Constraint<D>>> constraints_;
   std::vector<int> rowOffsets_;
   std::vector<Row<D>> rows_;

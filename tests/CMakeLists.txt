@@ -21,6 +21,7 @@ tether_test_suite(physics_tests
   physics/PlanarTest.cpp
   physics/WarmStartTest.cpp
   physics/DeterminismTest.cpp
+  physics/BaumgarteTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <map>
+#include <functional>
 #include <memory>
+#include <set>
 #include <unordered_set>
 
 #include "physics/constraints/BallSocketConstraint.h"
@@ -336,10 +338,75 @@ class SceneBuilder {
 
 }  // namespace
 
+namespace {
+
+// JSON allows an object to repeat a key, and keeps only the last value: in a scene file
+// that hides a mistake ("mass" given twice), so the parse watches for it and names the
+// key with its path. A stack of the containers being parsed gives the path.
+class DuplicateKeyWatch {
+ public:
+  bool operator()(int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        beginElement();
+        stack_.push_back({event == json::parse_event_t::array_start, -1, "", {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        stack_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Container& object = stack_.back();
+        object.key = parsed.get<std::string>();
+        if (!object.keys.insert(object.key).second && duplicate_.empty()) duplicate_ = path();
+        break;
+      }
+      case json::parse_event_t::value:
+        beginElement();
+        break;
+    }
+    return true;
+  }
+
+  // The path of the first repeated key, empty when there was none.
+  const std::string& duplicate() const { return duplicate_; }
+
+ private:
+  struct Container {
+    bool isArray;
+    int index;        // of the current element, for arrays
+    std::string key;  // the current key, for objects
+    std::set<std::string> keys;
+  };
+
+  void beginElement() {
+    if (!stack_.empty() && stack_.back().isArray) ++stack_.back().index;
+  }
+
+  std::string path() const {
+    std::string text;
+    for (const Container& c : stack_) {
+      if (c.isArray) {
+        text += "[" + std::to_string(c.index) + "]";
+      } else {
+        text += (text.empty() ? "" : ".") + c.key;
+      }
+    }
+    return text;
+  }
+
+  std::vector<Container> stack_;
+  std::string duplicate_;
+};
+
+}  // namespace
+
 Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
   json document;
+  DuplicateKeyWatch duplicates;
   try {
-    document = json::parse(jsonText.begin(), jsonText.end());
+    document = json::parse(jsonText.begin(), jsonText.end(), std::ref(duplicates));
   } catch (const json::parse_error& e) {
     std::string reason = e.what();
     const auto colon = reason.rfind(": ");
@@ -351,6 +418,10 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
     const auto bracket = reason.find("] ");
     if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
     throw SceneError(fileLabel, "", "invalid JSON: " + reason);
+  }
+  if (!duplicates.duplicate().empty()) {
+    throw SceneError(fileLabel, duplicates.duplicate(),
+                     "given twice in the same object (JSON would keep only the last)");
   }
   JsonFields root(document, fileLabel, "");
 

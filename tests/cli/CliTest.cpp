@@ -87,6 +87,7 @@ const BadScene badScenes[] = {
     {"density_of_point.json", "bodies[0].density"},
     {"duplicate_body_name.json", "bodies[2].name"},
     {"duplicate_constraint_name.json", "constraints[1].name"},
+    {"duplicate_key.json", "bodies[1].mass"},
     {"zero_dt.json", "dt"},
     {"negative_duration.json", "duration"},
     {"unknown_shape_type.json", "bodies[0].shape.type"},

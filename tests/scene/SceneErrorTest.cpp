@@ -98,3 +98,22 @@ TEST(SceneError, MassesADoubleCannotInvert) {
 
 }  // namespace
 }  // namespace tether
+
+namespace tether {
+namespace {
+
+TEST(SceneError, RepeatedKeysAreNamedWithTheirPath) {
+  EXPECT_EQ(errorFrom(R"({ "dimension": 2, "bodies": [], "dimension": 3 })").field(), "dimension");
+  EXPECT_EQ(errorFrom(R"({ "dimension": 2, "bodies": [
+      { "name": "a", "shape": { "type": "point" }, "position": [0, 0], "mass": 1 },
+      { "name": "b", "shape": { "type": "point", "type": "box" }, "position": [1, 0], "mass": 1 } ] })")
+                .field(),
+            "bodies[1].shape.type");
+  // The same key in different objects is fine.
+  EXPECT_NO_THROW(loadScene(R"({ "dimension": 2, "bodies": [
+      { "name": "a", "shape": { "type": "point" }, "position": [0, 0], "mass": 1 },
+      { "name": "b", "shape": { "type": "point" }, "position": [1, 0], "mass": 1 } ] })", "ok.json"));
+}
+
+}  // namespace
+}  // namespace tether

@@ -39,6 +39,17 @@ int listCommand() {
   return exitOk;
 }
 
+// Error messages stay on one line even when they quote a name with a line break in it.
+std::string oneLine(const std::string& text) {
+  std::string escaped;
+  for (char c : text) {
+    if (c == '\n') escaped += "\\n";
+    else if (c == '\r') escaped += "\\r";
+    else escaped += c;
+  }
+  return escaped;
+}
+
 [[noreturn]] void notYetAvailable(const std::string& command, const std::string& instead) {
   throw CommandError("`sandbox " + command + "` is not yet available" + instead);
 }
@@ -119,10 +130,10 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("snapshot")) notYetAvailable("snapshot", " (no renderer yet)");
     if (app.got_subcommand("bench")) notYetAvailable("bench", "");
   } catch (const CommandError& e) {
-    std::cerr << "sandbox: error: " << e.what() << '\n';
+    std::cerr << "sandbox: error: " << oneLine(e.what()) << '\n';
     return e.exitStatus();
   } catch (const std::exception& e) {
-    std::cerr << "sandbox: internal error: " << e.what() << '\n';
+    std::cerr << "sandbox: internal error: " << oneLine(e.what()) << '\n';
     return exitBadInput;
   }
   return exitOk;

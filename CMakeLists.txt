@@ -26,6 +26,12 @@ target_compile_options(tether_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(TETHER_WERROR)
   target_compile_options(tether_warnings INTERFACE -Werror)
 endif()
+# GCC 12 reports -Wrestrict on std::string concatenation at -O2 where there is no
+# overlap (GCC bug 105329); the warning is noise there, so only that compiler skips it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(tether_warnings INTERFACE -Wno-restrict)
+endif()
 if(TETHER_SANITIZE)
   target_compile_options(tether_warnings INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

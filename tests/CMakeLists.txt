@@ -22,6 +22,8 @@ tether_test_suite(physics_tests
   physics/WarmStartTest.cpp
   physics/DeterminismTest.cpp
   physics/BaumgarteTest.cpp
+  physics/ReferenceLoopTest.cpp
+  physics/HardCasesTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

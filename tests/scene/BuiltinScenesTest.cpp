@@ -54,3 +54,22 @@ TEST(BuiltinScenes, SeedRopeBridgeHasTheTutorialsNumbers) {
 
 }  // namespace
 }  // namespace tether
+
+namespace tether {
+namespace {
+
+TEST(BuiltinScenes, ReadmeSceneExampleLoads) {
+  // The example scene in the README's "Scene files in brief" must stay a valid scene.
+  const std::string readme = testing::readFile(std::string(TETHER_ASSET_DIR) + "/../README.md");
+  const std::string open = "```json\n";
+  const size_t start = readme.find(open);
+  ASSERT_NE(start, std::string::npos);
+  const size_t end = readme.find("```", start + open.size());
+  const Scene scene = loadScene(readme.substr(start + open.size(), end - start - open.size()), "README.md");
+  const World<2>& world = std::get<World<2>>(scene.world);
+  EXPECT_EQ(world.bodies().size(), 3u);
+  EXPECT_EQ(world.constraints().size(), 3u);
+}
+
+}  // namespace
+}  // namespace tether

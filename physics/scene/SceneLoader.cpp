@@ -408,8 +408,11 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
   try {
     document = json::parse(jsonText.begin(), jsonText.end(), std::ref(duplicates));
   } catch (const json::parse_error& e) {
+    // nlohmann's text: "[json.exception.parse_error.101] parse error at line L, column C:
+    // syntax error while parsing value - invalid literal; last read: '[0, N'"; keep what
+    // follows the position.
     std::string reason = e.what();
-    const auto colon = reason.rfind(": ");
+    const auto colon = reason.find(": ", reason.find("column"));
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw SceneError(fileLabel, lineAndColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0),
                      "invalid JSON: " + reason);

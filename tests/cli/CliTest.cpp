@@ -199,6 +199,8 @@ void expectOneLineError(const Result& r, int status, const std::string& mentions
 TEST_F(Cli, MissingSceneFile) {
   expectOneLineError(run("run no_such_scene.json"), 1, "no_such_scene.json");
   expectOneLineError(run("run no_such_builtin"), 1, "sandbox list");
+  expectOneLineError(run("run pendulm"), 1, "did you mean 'pendulum'?");
+  expectOneLineError(run("run /no/such/dir/scene.json"), 1, "cannot read scene file '/no/such/dir/scene.json'");
 }
 
 TEST_F(Cli, UnwritableOutputFailsBeforeRunningAndWritesNothing) {

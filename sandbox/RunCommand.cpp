@@ -24,7 +24,8 @@ namespace {
 
 constexpr long maxSteps = 1'000'000'000'000L;
 
-void rejectUnavailable(const RunOptions& options) {
+// Options that cannot work together or are not built yet, before anything is loaded.
+void checkOptions(const RunOptions& options) {
   if (!options.trace.empty()) {
     throw CommandError("--trace: the solver trace is not yet available");
   }
@@ -149,7 +150,7 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) 
 }  // namespace
 
 int runCommand(const RunOptions& options) {
-  rejectUnavailable(options);
+  checkOptions(options);
   const std::string path = resolveScenePath(options.scene);
   Scene scene = [&] {
     try {

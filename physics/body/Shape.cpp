@@ -97,14 +97,4 @@ Eigen::Vector3d shapeInverseInertia<3>(const Shape<3>& s, double mass) {
                          inverseOrZero(inertia.z()));
 }
 
-const char* shapeTypeName(ShapeType type, int dimension) {
-  switch (type) {
-    case ShapeType::Box: return "box";
-    case ShapeType::Sphere: return dimension == 2 ? "circle" : "sphere";
-    case ShapeType::Capsule: return "capsule";
-    case ShapeType::Point: return "point";
-  }
-  return "?";
-}
-
 }  // namespace tether

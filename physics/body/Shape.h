@@ -39,6 +39,4 @@ double shapeMeasure(const Shape<D>& shape);
 template <int D>
 typename Space<D>::LocalInverseInertia shapeInverseInertia(const Shape<D>& shape, double mass);
 
-const char* shapeTypeName(ShapeType type, int dimension);
-
 }  // namespace tether

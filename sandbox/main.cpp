@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <sstream>
 
 #include "physics/scene/SceneLoader.h"
 #include "sandbox/CommandError.h"
@@ -18,22 +20,27 @@ namespace {
 using namespace tether;
 using namespace tether::sandbox;
 
+// One line per built-in scene: id, dimension and size, then its description, in
+// aligned columns.
 int listCommand() {
   const auto ids = builtinSceneIds();
   if (ids.empty()) throw CommandError("no built-in scenes in '" + assetDirectory() + "/scenes'");
+  size_t idWidth = 0;
+  for (const std::string& id : ids) idWidth = std::max(idWidth, id.size());
   for (const std::string& id : ids) {
     const std::string path = resolveScenePath(id);
+    std::cout << id << std::string(idWidth + 2 - id.size(), ' ');
     try {
       const Scene scene = loadScene(readTextFile(path), path);
-      const auto counts = std::visit(
+      const auto [bodies, constraints] = std::visit(
           [](const auto& world) { return std::make_pair(world.bodies().size(), world.constraints().size()); },
           scene.world);
-      std::cout << id << "  (" << scene.info.dimension << "D, " << counts.first << " bodies, "
-                << counts.second << " constraints)  " << scene.info.name;
-      if (!scene.info.description.empty()) std::cout << ": " << scene.info.description;
-      std::cout << '\n';
+      std::ostringstream size;
+      size << scene.info.dimension << "D, " << bodies << " bodies, " << constraints << " constraints";
+      std::cout << size.str() << std::string(size.str().size() < 34 ? 34 - size.str().size() : 1, ' ')
+                << (scene.info.description.empty() ? scene.info.name : scene.info.description) << '\n';
     } catch (const SceneError& e) {
-      std::cout << id << "  (invalid: " << e.what() << ")\n";
+      std::cout << "(invalid: " << e.what() << ")\n";
     }
   }
   return exitOk;

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -29,7 +30,7 @@ int listCommand() {
   for (const std::string& id : ids) idWidth = std::max(idWidth, id.size());
   for (const std::string& id : ids) {
     const std::string path = resolveScenePath(id);
-    std::cout << id << std::string(idWidth + 2 - id.size(), ' ');
+    std::cout << std::left << std::setw(int(idWidth) + 2) << id;
     try {
       const Scene scene = loadScene(readTextFile(path), path);
       const auto [bodies, constraints] = std::visit(
@@ -37,7 +38,7 @@ int listCommand() {
           scene.world);
       std::ostringstream size;
       size << scene.info.dimension << "D, " << bodies << " bodies, " << constraints << " constraints";
-      std::cout << size.str() << std::string(size.str().size() < 34 ? 34 - size.str().size() : 1, ' ')
+      std::cout << std::setw(33) << size.str() << ' '
                 << (scene.info.description.empty() ? scene.info.name : scene.info.description) << '\n';
     } catch (const SceneError& e) {
       std::cout << "(invalid: " << e.what() << ")\n";

@@ -1,7 +1,6 @@
 #include "physics/scene/SceneLoader.h"
 
 #include <algorithm>
-#include <map>
 #include <functional>
 #include <memory>
 #include <set>
@@ -38,6 +37,22 @@ std::string lineAndColumn(std::string_view text, size_t byteOffset) {
     }
   }
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// nlohmann's message without its prefixes: "[json.exception.parse_error.101] parse error
+// at line L, column C: syntax error while parsing value - invalid literal; last read:
+// '[0, N'" becomes "syntax error while parsing value - ...". (The position is reported
+// separately, as the field.)
+std::string jsonErrorReason(const json::exception& e) {
+  std::string reason = e.what();
+  const auto bracket = reason.find("] ");
+  if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+  const auto column = reason.find("column ");
+  if (column != std::string::npos) {
+    const auto colon = reason.find(": ", column);
+    if (colon != std::string::npos) reason = reason.substr(colon + 2);
+  }
+  return reason;
 }
 
 // Constraint types the scene format names that later work will bring.
@@ -193,7 +208,7 @@ class SceneBuilder {
     // Extreme values (a mass of 1e-320, a density of 1e308) must not turn into an
     // infinite inverse mass or a silently static body.
     if (!std::isfinite(bodyMass) || !std::isfinite(body.inverseMass) || body.inverseMass == 0.0 ||
-        !Space<D>::allFinite(typename S::Angular(body.inverseInertiaLocal))) {
+        !S::allFinite(body.inverseInertiaLocal)) {
       fields.failValue(key, "a mass (and inertia) a double can hold and invert", *fields.find(key));
     }
   }
@@ -336,10 +351,6 @@ class SceneBuilder {
   std::unordered_set<std::string> constraintNames_;
 };
 
-}  // namespace
-
-namespace {
-
 // JSON allows an object to repeat a key, and keeps only the last value: in a scene file
 // that hides a mistake ("mass" given twice), so the parse watches for it and names the
 // key with its path. A stack of the containers being parsed gives the path.
@@ -408,19 +419,10 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
   try {
     document = json::parse(jsonText.begin(), jsonText.end(), std::ref(duplicates));
   } catch (const json::parse_error& e) {
-    // nlohmann's text: "[json.exception.parse_error.101] parse error at line L, column C:
-    // syntax error while parsing value - invalid literal; last read: '[0, N'"; keep what
-    // follows the position.
-    std::string reason = e.what();
-    const auto colon = reason.find(": ", reason.find("column"));
-    if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw SceneError(fileLabel, lineAndColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0),
-                     "invalid JSON: " + reason);
+                     "invalid JSON: " + jsonErrorReason(e));
   } catch (const json::exception& e) {  // e.g. a number too large for a double
-    std::string reason = e.what();
-    const auto bracket = reason.find("] ");
-    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
-    throw SceneError(fileLabel, "", "invalid JSON: " + reason);
+    throw SceneError(fileLabel, "", "invalid JSON: " + jsonErrorReason(e));
   }
   if (!duplicates.duplicate().empty()) {
     throw SceneError(fileLabel, duplicates.duplicate(),

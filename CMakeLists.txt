@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(Tether VERSION 0.1.0 LANGUAGES CXX)
+project(Tether VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release unless the caller chose otherwise: students time this code.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -1,13 +1,82 @@
-# The sandbox program: command line, file I/O, and (later) the renderer and panels.
-add_executable(sandbox
-  main.cpp
-  CommandError.cpp
-  OutputFile.cpp
-  SceneCatalog.cpp
-  RunCommand.cpp
-  StateWriter.cpp
-  MetricsWriter.cpp
+# The sandbox program: command line, file I/O, the renderer and the panels.
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 3.3 REQUIRED)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+# glad 2 (Debian python3-glad): the OpenGL 3.3 core loader, generated offline from the
+# Khronos XML the package ships (--reproducible).
+set(glad_dir ${CMAKE_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --reproducible --api gl:core=3.3 --extensions= --out-path ${glad_dir} c
+  COMMENT "Generating the OpenGL 3.3 core loader with glad")
+add_library(tether_glad STATIC ${glad_dir}/src/gl.c)
+target_include_directories(tether_glad SYSTEM PUBLIC ${glad_dir}/include)
+target_link_libraries(tether_glad PUBLIC ${CMAKE_DL_LIBS})
+
+# Dear ImGui's OpenGL3 backend, compiled from Debian's example source against glad: the
+# copy prebuilt into libimgui.a loads GL itself, which does not work under OSMesa.
+# Linked before libimgui.a, so its symbols are the ones used.
+add_library(tether_imgui_opengl3 STATIC /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
+target_compile_definitions(tether_imgui_opengl3 PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_include_directories(tether_imgui_opengl3 PRIVATE /usr/include/imgui/backends)
+target_compile_options(tether_imgui_opengl3 PRIVATE -include glad/gl.h)
+target_link_libraries(tether_imgui_opengl3 PUBLIC tether_glad PkgConfig::IMGUI)
+
+# The GLSL sources in shaders/, embedded in the program.
+file(GLOB tether_shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag)
+set(shader_sources_cpp ${CMAKE_BINARY_DIR}/generated/ShaderSources.cpp)
+add_custom_command(
+  OUTPUT ${shader_sources_cpp}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_SOURCE_DIR}/shaders -DOUTPUT=${shader_sources_cpp}
+          -P ${CMAKE_SOURCE_DIR}/shaders/EmbedShaders.cmake
+  DEPENDS ${tether_shader_files} ${CMAKE_SOURCE_DIR}/shaders/EmbedShaders.cmake
+  COMMENT "Embedding shaders/")
+
+# The renderer: draws a draw list (render/DrawList.h), off-screen or in a window. It
+# knows nothing of physics.
+add_library(tether_render STATIC
+  render/Camera.cpp
+  render/FrameTarget.cpp
+  render/GlLoader.cpp
+  render/Image.cpp
+  render/ImGuiLayer.cpp
+  render/Meshes.cpp
+  render/OffscreenContext.cpp
+  render/OffscreenRenderer.cpp
+  render/SceneRenderer.cpp
+  render/ShaderProgram.cpp
+  render/TextLayer.cpp
+  ${shader_sources_cpp}
 )
-target_compile_definitions(sandbox PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
-target_include_directories(sandbox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sandbox PRIVATE tether_scene CLI11::CLI11 tether_warnings)
+target_include_directories(tether_render PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tether_render
+  PUBLIC Eigen3::Eigen tether_glad tether_imgui_opengl3 PkgConfig::IMGUI
+  PRIVATE PkgConfig::OSMESA tether_warnings)
+
+# Everything of the program but main(), so the tests can drive its parts.
+add_library(tether_sandbox STATIC
+  CommandError.cpp
+  FrameOptions.cpp
+  FrameRecorder.cpp
+  FrameView.cpp
+  MetricsWriter.cpp
+  OffscreenFrames.cpp
+  OutputFile.cpp
+  RunCommand.cpp
+  SceneCatalog.cpp
+  SceneDrawing.cpp
+  SimulationOptions.cpp
+  SnapshotCommand.cpp
+  StateWriter.cpp
+  VideoEncoder.cpp
+)
+target_compile_definitions(tether_sandbox PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
+target_include_directories(tether_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(tether_sandbox PUBLIC tether_scene tether_render CLI11::CLI11 glfw PRIVATE tether_warnings)
+
+add_executable(sandbox main.cpp)
+target_link_libraries(sandbox PRIVATE tether_sandbox tether_warnings)

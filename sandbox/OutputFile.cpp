@@ -24,7 +24,7 @@ OutputFile::OutputFile(std::string path, std::string what)
   temporaryName += ".tmp-";
   temporaryName += std::to_string(::getpid());
   temporaryPath_ = (target.parent_path() / temporaryName).string();
-  stream_.open(temporaryPath_, std::ios::out | std::ios::trunc);
+  stream_.open(temporaryPath_, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!stream_) {
     throw CommandError("cannot write " + what_ + " '" + path_ + "': " + systemErrorText());
   }

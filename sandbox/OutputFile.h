@@ -19,6 +19,8 @@ class OutputFile {
 
   std::ostream& stream() { return stream_; }
   const std::string& path() const { return path_; }
+  // For a program that writes the file itself (ffmpeg): it writes here, commit() renames.
+  const std::string& temporaryPath() const { return temporaryPath_; }
   void commit();
 
  private:

@@ -6,14 +6,15 @@
 #include <iostream>
 #include <memory>
 
-#include "physics/scene/SceneLoader.h"
-#include "physics/solvers/SolverFactory.h"
+#include <CLI/CLI.hpp>
+
 #include "physics/world/Measures.h"
 #include "sandbox/CommandError.h"
+#include "sandbox/FrameRecorder.h"
 #include "sandbox/MetricsWriter.h"
 #include "sandbox/NumberFormat.h"
 #include "sandbox/OutputFile.h"
-#include "sandbox/SceneCatalog.h"
+#include "sandbox/SceneDrawing.h"
 #include "sandbox/StateWriter.h"
 
 namespace tether::sandbox {
@@ -22,19 +23,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr long maxSteps = 1'000'000'000'000L;
-
 // Options that cannot work together or are not built yet, before anything is loaded.
 void checkOptions(const RunOptions& options) {
   if (!options.trace.empty()) {
     throw CommandError("--trace: the solver trace is not yet available");
   }
-  if (!options.frames.empty()) {
-    throw CommandError("--frames: rendering frames is not yet available (no renderer yet)");
-  }
-  if (!options.video.empty()) {
-    throw CommandError("--video: rendering video is not yet available (no renderer yet)");
-  }
+  if (options.every < 1) throw CommandError("--every: expected a whole number >= 1, got " + std::to_string(options.every));
   std::error_code ec;
   if (!options.stateOut.empty() && !options.metrics.empty() &&
       fs::weakly_canonical(options.stateOut, ec) == fs::weakly_canonical(options.metrics, ec)) {
@@ -42,88 +36,60 @@ void checkOptions(const RunOptions& options) {
   }
 }
 
-// The scene's settings with the command line's overrides, checked.
-template <int D>
-WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const RunOptions& o) {
-  WorldSettings<D> s = sceneSettings;
-  if (o.dt) {
-    if (!(*o.dt > 0.0) || !std::isfinite(*o.dt)) {
-      throw CommandError("--dt: expected a positive number of seconds, got " + formatNumber(*o.dt));
-    }
-    s.dt = *o.dt;
-  }
-  if (o.solver) {
-    if (!makeSolver<D>(*o.solver)) {
-      std::string names;
-      for (const auto& name : availableSolvers()) names += (names.empty() ? "" : ", ") + name;
-      throw CommandError("--solver: unknown or not yet available solver '" + *o.solver +
-                         "' (available: " + names + ")");
-    }
-    s.solver.type = *o.solver;
-  }
-  if (o.iterations) {
-    if (*o.iterations < 0) throw CommandError("--iterations: expected a whole number >= 0");
-    s.solver.iterations = *o.iterations;
-  }
-  if (o.substeps) {
-    if (*o.substeps < 1) throw CommandError("--substeps: expected a whole number >= 1");
-    s.solver.substeps = *o.substeps;
-  }
-  if (o.beta) {
-    if (!(*o.beta >= 0.0 && *o.beta <= 1.0)) {
-      throw CommandError("--beta: expected a number from 0 to 1, got " + formatNumber(*o.beta));
-    }
-    s.solver.beta = *o.beta;
-  }
-  if (o.warmStart) s.solver.warmStart = *o.warmStart == "on";
-  return s;
-}
-
-long stepsToRun(const RunOptions& o, const SceneInfo& info, double dt) {
-  if (o.steps) {
-    if (*o.steps < 0) throw CommandError("--steps: expected a whole number >= 0");
-    return *o.steps;
-  }
-  double duration = info.duration.value_or(10.0);
-  if (o.time) {
-    if (!(*o.time >= 0.0) || !std::isfinite(*o.time)) {
-      throw CommandError("--time: expected a number of seconds >= 0, got " + formatNumber(*o.time));
-    }
-    duration = *o.time;
-  }
-  // Whole steps covering the duration (a duration that is a whole number of steps up to
-  // round-off, such as 10 s at 1/60 s, is exactly that number).
-  const double steps = std::ceil(duration / dt - 1e-9);
-  if (!(steps <= double(maxSteps))) {
-    throw CommandError("--time: " + formatNumber(duration) + " s at dt " + formatNumber(dt) +
-                       " s is more than " + std::to_string(maxSteps) + " steps");
-  }
-  return std::max(0L, long(steps));
+// The bounds of everything drawn over all the frames a run records, so that its camera
+// frames the whole motion (a bridge sags below where it starts) and never jumps. A
+// first pass over the same deterministic simulation.
+Eigen::AlignedBox3f runBounds(const RunOptions& options, long steps, const DrawOptions& draw) {
+  Scene scene = loadSceneWithOptions(options.scene, options.simulation);
+  return std::visit(
+      [&](auto& world) {
+        Eigen::AlignedBox3f bounds = buildDrawList(world, draw).bounds;
+        for (long i = 1; i <= steps; ++i) {
+          world.step();
+          if (!world.isFinite()) break;  // the real run reports it
+          if (i % options.every == 0) {
+            const Eigen::AlignedBox3f frame = buildDrawList(world, draw).bounds;
+            if (frame.min().allFinite() && frame.max().allFinite()) bounds.extend(frame);
+          }
+        }
+        return bounds;
+      },
+      scene.world);
 }
 
 template <int D>
 int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) {
-  world.setSettings(overriddenSettings(world.settings(), options));
-  const long steps = stepsToRun(options, info, world.settings().dt);
+  const long steps = stepsToRun(options.simulation, info, world.settings().dt);
 
   std::unique_ptr<OutputFile> state, metrics;
   if (!options.stateOut.empty()) state = std::make_unique<OutputFile>(options.stateOut, "state");
   if (!options.metrics.empty()) metrics = std::make_unique<OutputFile>(options.metrics, "metrics");
 
+  std::unique_ptr<FrameRecorder> recorder;
+  FrameSettings frameLook;
+  FrameView view;
+  if (!options.frames.empty() || !options.video.empty()) {
+    // A GIF at 1280x720 is large; it defaults to half that.
+    const bool gifOnly = options.frames.empty() && videoFormat(options.video) == "gif";
+    frameLook = frameSettings(options.frame, info.name, gifOnly ? 640 : 1280, gifOnly ? 360 : 720);
+    recorder = std::make_unique<FrameRecorder>(FrameOutputs{options.frames, options.video, options.every},
+                                               frameLook, steps, world.settings().dt);
+    view = frameView(info.camera, runBounds(options, steps, frameLook.draw), D, frameLook.width, frameLook.height);
+  }
+  auto recordFrame = [&] {
+    if (recorder && recorder->wantsFrame(world.stepCount())) recorder->record(buildDrawList(world, frameLook.draw), view);
+  };
+
   if (metrics) {
     writeMetricsHeader(metrics->stream());
     writeMetricsLine(metrics->stream(), world);
   }
+  recordFrame();
   const auto start = std::chrono::steady_clock::now();
   for (long i = 0; i < steps; ++i) {
-    world.step();
-    if (!world.isFinite()) {
-      throw CommandError("the simulation diverged: a body's state is not finite after step " +
-                             std::to_string(world.stepCount()) + " (t = " +
-                             formatNumber(world.time()) + " s); no output written",
-                         exitDiverged);
-    }
+    stepChecked(world);
     if (metrics) writeMetricsLine(metrics->stream(), world);
+    recordFrame();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -141,24 +107,32 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) 
             << formatNumber(s.solver.beta) << ", warm start " << (s.solver.warmStart ? "on" : "off")
             << "\n  max |C| " << formatNumber(errors.max) << ", rms |C| " << formatNumber(errors.rms)
             << ", energy " << formatNumber(kineticEnergy(world) + potentialEnergy(world)) << " J, "
-            << formatNumber(seconds * 1e6 / double(std::max(steps, 1L))) << " us per step\n";
+            << formatNumber(seconds * 1e6 / double(std::max(steps, 1L))) << " us per step"
+            << (recorder ? " (with frames)" : "") << "\n";
   if (state) std::cout << "  state written to " << state->path() << '\n';
   if (metrics) std::cout << "  metrics written to " << metrics->path() << '\n';
+  if (recorder) recorder->finish();
   return exitOk;
 }
 
 }  // namespace
 
+void addRunCommand(CLI::App& app, RunOptions& run) {
+  CLI::App* command = app.add_subcommand("run", "Simulate a scene headless");
+  command->add_option("scene", run.scene, "Scene file or built-in scene name")->required();
+  addSimulationOptions(*command, run.simulation, true);
+  command->add_option("--state-out", run.stateOut, "Write the final state (JSON)");
+  command->add_option("--metrics", run.metrics, "Write per-step metrics (CSV)");
+  command->add_option("--trace", run.trace, "Write the solver trace (CSV; not yet available)");
+  command->add_option("--frames", run.frames, "Write PNG frames into this folder");
+  command->add_option("--every", run.every, "With --frames/--video: a frame every N steps (default 1)");
+  command->add_option("--video", run.video, "Write a video, .mp4 or .gif (needs ffmpeg)");
+  addFrameOptions(*command, run.frame);
+}
+
 int runCommand(const RunOptions& options) {
   checkOptions(options);
-  const std::string path = resolveScenePath(options.scene);
-  Scene scene = [&] {
-    try {
-      return loadScene(readTextFile(path), path);
-    } catch (const SceneError& e) {
-      throw CommandError(e.what());
-    }
-  }();
+  Scene scene = loadSceneWithOptions(options.scene, options.simulation);
   return std::visit([&](auto& world) { return runWorld(world, scene.info, options); }, scene.world);
 }
 

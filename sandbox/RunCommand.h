@@ -1,27 +1,26 @@
 #pragma once
-// `sandbox run SCENE [options]`: simulate headless, write state and metrics.
+// `sandbox run SCENE [options]`: simulate headless; write state, metrics, frames, video.
 
-#include <optional>
 #include <string>
+
+#include "sandbox/FrameOptions.h"
+#include "sandbox/SimulationOptions.h"
 
 namespace tether::sandbox {
 
 struct RunOptions {
   std::string scene;
-  std::optional<long> steps;
-  std::optional<double> time;
-  std::optional<double> dt;
-  std::optional<std::string> solver;
-  std::optional<int> iterations;
-  std::optional<int> substeps;
-  std::optional<double> beta;
-  std::optional<std::string> warmStart;  // "on" or "off"
+  SimulationOptions simulation;
   std::string stateOut;
   std::string metrics;
   std::string trace;   // not yet available
-  std::string frames;  // not yet available
-  std::string video;   // not yet available
+  std::string frames;  // folder for PNG frames
+  long every = 1;      // a frame every N steps
+  std::string video;   // .mp4 or .gif, through ffmpeg
+  FrameOptions frame;
 };
+
+void addRunCommand(CLI::App& app, RunOptions& options);
 
 // Returns the exit status; throws CommandError for bad input.
 int runCommand(const RunOptions& options);

@@ -1,8 +1,10 @@
 // sandbox: Tether's command-line program. See INTERFACE.md for the contract.
 //
 //   sandbox list                  built-in scenes
-//   sandbox run SCENE [options]   simulate headless; state, metrics
-//   sandbox view | snapshot | bench   (not yet available)
+//   sandbox run SCENE [options]   simulate headless; state, metrics, frames, video
+//   sandbox snapshot SCENE --out F.png   one frame, rendered off-screen
+//   sandbox view SCENE            a window with panels
+//   sandbox bench                 (not yet available)
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +17,7 @@
 #include "sandbox/CommandError.h"
 #include "sandbox/RunCommand.h"
 #include "sandbox/SceneCatalog.h"
+#include "sandbox/SnapshotCommand.h"
 
 namespace {
 
@@ -74,35 +77,14 @@ int main(int argc, char** argv) {
   app.add_subcommand("list", "List the built-in scenes");
 
   RunOptions run;
-  CLI::App* runCommandLine = app.add_subcommand("run", "Simulate a scene headless");
-  runCommandLine->add_option("scene", run.scene, "Scene file or built-in scene name")->required();
-  auto* stepsOption = runCommandLine->add_option("--steps", run.steps, "Number of steps");
-  runCommandLine->add_option("--time", run.time, "Simulated seconds")->excludes(stepsOption);
-  runCommandLine->add_option("--dt", run.dt, "Time step, seconds");
-  runCommandLine->add_option("--solver", run.solver, "Solver name (gauss-seidel)");
-  runCommandLine->add_option("--iterations", run.iterations, "Solver iterations per substep");
-  runCommandLine->add_option("--substeps", run.substeps, "Substeps per step");
-  runCommandLine->add_option("--beta", run.beta, "Baumgarte factor, 0 to 1");
-  runCommandLine->add_option("--warm-start", run.warmStart, "on or off")
-      ->check(CLI::IsMember({"on", "off"}));
-  runCommandLine->add_option("--state-out", run.stateOut, "Write the final state (JSON)");
-  runCommandLine->add_option("--metrics", run.metrics, "Write per-step metrics (CSV)");
-  runCommandLine->add_option("--trace", run.trace, "Write the solver trace (CSV; not yet available)");
-  runCommandLine->add_option("--frames", run.frames, "Write PNG frames (not yet available)");
-  int every = 1;
-  std::string size;
-  bool overlay = false;
-  runCommandLine->add_option("--every", every, "With --frames: every Nth step");
-  runCommandLine->add_option("--size", size, "With --frames: WxH");
-  runCommandLine->add_flag("--overlay", overlay, "With --frames: overlay text");
-  runCommandLine->add_option("--video", run.video, "Write a video (not yet available)");
+  addRunCommand(app, run);
+  SnapshotOptions snapshot;
+  addSnapshotCommand(app, snapshot);
 
   std::string viewScene;
   CLI::App* view = app.add_subcommand("view", "Open a window (not yet available)");
   view->add_option("scene", viewScene);
   view->allow_extras();
-  CLI::App* snapshot = app.add_subcommand("snapshot", "Render a frame to PNG (not yet available)");
-  snapshot->allow_extras();
   CLI::App* bench = app.add_subcommand("bench", "Speed against error (not yet available)");
   bench->allow_extras();
   // Set after the subcommands so they do not inherit it: an unknown command is reported
@@ -135,7 +117,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return listCommand();
     if (app.got_subcommand("run")) return runCommand(run);
     if (app.got_subcommand("view")) notYetAvailable("view", " (no renderer yet)");
-    if (app.got_subcommand("snapshot")) notYetAvailable("snapshot", " (no renderer yet)");
+    if (app.got_subcommand("snapshot")) return snapshotCommand(snapshot);
     if (app.got_subcommand("bench")) notYetAvailable("bench", "");
   } catch (const CommandError& e) {
     std::cerr << "sandbox: error: " << oneLine(e.what()) << '\n';

@@ -45,22 +45,18 @@ class AnchorDistanceConstraint : public Constraint<D> {
     C[0] = separation(bodies).length - length_;
   }
 
-  const Vec& anchorA() const { return anchorA_; }
-  const Vec& anchorB() const { return anchorB_; }
   // L: the rod's length, the rope's maximum length.
   double length() const { return length_; }
 
  protected:
   AnchorDistanceConstraint(std::string name, int bodyA, int bodyB, Vec anchorA, Vec anchorB,
                            double length)
-      : Constraint<D>(std::move(name), bodyA, bodyB),
-        length_(length),
-        anchorA_(std::move(anchorA)),
-        anchorB_(std::move(anchorB)) {}
+      : Constraint<D>(std::move(name), bodyA, bodyB, std::move(anchorA), std::move(anchorB)),
+        length_(length) {}
 
   AnchorSeparation<D> separation(std::span<const Body<D>> bodies) const {
-    return AnchorSeparation<D>::measure(bodies[this->bodyA()], bodies[this->bodyB()], anchorA_,
-                                        anchorB_);
+    return AnchorSeparation<D>::measure(bodies[this->bodyA()], bodies[this->bodyB()], this->anchorA(),
+                                        this->anchorB());
   }
 
   // The row with C = |d| - L and J = [-n, -(rA x n), n, (rB x n)]; kind and bounds are
@@ -76,8 +72,6 @@ class AnchorDistanceConstraint : public Constraint<D> {
 
  private:
   double length_;
-  Vec anchorA_;
-  Vec anchorB_;
 };
 
 }  // namespace tether

@@ -5,16 +5,14 @@ namespace tether {
 template <int D>
 BallSocketConstraint<D>::BallSocketConstraint(std::string name, int bodyA, int bodyB,
                                               Vec anchorA, Vec anchorB)
-    : Constraint<D>(std::move(name), bodyA, bodyB),
-      anchorA_(std::move(anchorA)),
-      anchorB_(std::move(anchorB)) {}
+    : Constraint<D>(std::move(name), bodyA, bodyB, std::move(anchorA), std::move(anchorB)) {}
 
 template <int D>
 void BallSocketConstraint<D>::buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const {
   const Body<D>& a = bodies[this->bodyA()];
   const Body<D>& b = bodies[this->bodyB()];
-  const Vec armA = a.arm(anchorA_);
-  const Vec armB = b.arm(anchorB_);
+  const Vec armA = a.arm(this->anchorA());
+  const Vec armB = b.arm(this->anchorB());
   const Vec separation = (b.position + armB) - (a.position + armA);
   for (int k = 0; k < D; ++k) {
     Row<D>& row = rows[k];
@@ -29,7 +27,7 @@ template <int D>
 void BallSocketConstraint<D>::evaluate(std::span<const Body<D>> bodies, double* C) const {
   const Body<D>& a = bodies[this->bodyA()];
   const Body<D>& b = bodies[this->bodyB()];
-  const Vec separation = b.worldPoint(anchorB_) - a.worldPoint(anchorA_);
+  const Vec separation = b.worldPoint(this->anchorB()) - a.worldPoint(this->anchorA());
   for (int k = 0; k < D; ++k) C[k] = separation[k];
 }
 

@@ -22,10 +22,6 @@ class BallSocketConstraint final : public Constraint<D> {
   int rowCount() const override { return D; }
   void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const override;
   void evaluate(std::span<const Body<D>> bodies, double* C) const override;
-
- private:
-  Vec anchorA_;
-  Vec anchorB_;
 };
 
 }  // namespace tether

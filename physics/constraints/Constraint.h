@@ -20,8 +20,10 @@ class Constraint {
   using Vec = typename Space<D>::Vec;
   static constexpr int maxRows = 8;
 
-  Constraint(std::string name, int bodyA, int bodyB)
-      : name_(std::move(name)), bodyA_(bodyA), bodyB_(bodyB) {}
+  // anchorA, anchorB: the points the constraint acts at, in each body's own frame.
+  Constraint(std::string name, int bodyA, int bodyB, Vec anchorA, Vec anchorB)
+      : name_(std::move(name)), bodyA_(bodyA), bodyB_(bodyB), anchorA_(std::move(anchorA)),
+        anchorB_(std::move(anchorB)) {}
   virtual ~Constraint() = default;
 
   virtual const char* typeName() const = 0;
@@ -47,6 +49,8 @@ class Constraint {
   const std::string& name() const { return name_; }
   int bodyA() const { return bodyA_; }
   int bodyB() const { return bodyB_; }
+  const Vec& anchorA() const { return anchorA_; }
+  const Vec& anchorB() const { return anchorB_; }
 
   // lambda of each row at the end of the last substep, for warm starting the next one.
   std::array<double, maxRows>& accumulatedImpulse() { return accumulatedImpulse_; }
@@ -67,6 +71,8 @@ class Constraint {
   std::string name_;
   int bodyA_;
   int bodyB_;
+  Vec anchorA_;
+  Vec anchorB_;
   std::array<double, maxRows> accumulatedImpulse_{};
   std::array<double, maxRows> lastStepImpulse_{};
 };

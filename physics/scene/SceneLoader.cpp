@@ -411,6 +411,24 @@ class DuplicateKeyWatch {
   std::string duplicate_;
 };
 
+// "camera": { "center": [..], "height": h (2D) | "distance": d, "yaw": deg, "pitch": deg (3D) }
+CameraHint readCamera(JsonFields& root, int dimension) {
+  CameraHint camera;
+  if (!root.has("camera")) return camera;
+  JsonFields fields = root.object("camera");
+  if (dimension == 2) {
+    if (auto center = fields.vector<2>("center")) camera.center = Eigen::Vector3d(center->x(), center->y(), 0.0);
+    camera.height = fields.positive("height");
+  } else {
+    camera.center = fields.vector<3>("center");
+    camera.distance = fields.positive("distance");
+    camera.yawDegrees = fields.inRange("yaw", -360.0, 360.0);
+    camera.pitchDegrees = fields.inRange("pitch", -89.0, 89.0);
+  }
+  fields.rejectUnknownFields();
+  return camera;
+}
+
 }  // namespace
 
 Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
@@ -443,6 +461,7 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
     info.description = description->get<std::string>();
   }
   info.duration = root.positive("duration");
+  info.camera = readCamera(root, info.dimension);
 
   auto finish = [&](auto world) {
     root.rejectUnknownFields();

@@ -1,0 +1,46 @@
+#pragma once
+// The frames of a run (`run --frames DIR --every N`, `run --video F`): step 0 and every
+// Nth step after it, as DIR/frame_000000.png, frame_000001.png, ... and/or as the
+// frames of a video. Progress goes to stderr for long runs.
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "sandbox/FrameOptions.h"
+#include "sandbox/FrameView.h"
+#include "sandbox/OffscreenFrames.h"
+#include "sandbox/VideoEncoder.h"
+
+namespace tether::sandbox {
+
+struct FrameOutputs {
+  std::string folder;  // empty: no PNG frames
+  std::string video;   // empty: no video
+  long every = 1;
+};
+
+class FrameRecorder {
+ public:
+  // Checks everything (folder writable, video format, ffmpeg) before any step is run.
+  // Throws CommandError.
+  FrameRecorder(const FrameOutputs& outputs, const FrameSettings& settings, long steps, double dt);
+
+  bool wantsFrame(long step) const { return step % every_ == 0; }
+  // The number of frames a run of `steps` steps records.
+  long frameCount() const { return frameCount_; }
+
+  void record(const render::DrawList& list, const FrameView& view);
+  void finish();  // the video is committed here
+
+ private:
+  FrameOutputs outputs_;
+  long every_;
+  long frameCount_;
+  long recorded_ = 0;
+  OffscreenFrames frames_;
+  std::unique_ptr<VideoEncoder> video_;
+  std::chrono::steady_clock::time_point lastProgress_;
+};
+
+}  // namespace tether::sandbox

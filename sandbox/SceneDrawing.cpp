@@ -1,0 +1,253 @@
+#include "sandbox/SceneDrawing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "physics/constraints/RopeConstraint.h"
+#include "physics/world/Measures.h"
+#include "sandbox/render/ColourMap.h"
+
+namespace tether::sandbox {
+
+namespace {
+
+using render::Colour;
+using render::Mat3;
+using render::Vec3;
+
+const Colour dynamicBodyColour{0.91f, 0.58f, 0.29f};
+const Colour staticBodyColour{0.42f, 0.47f, 0.53f};
+const Colour rodColour{0.55f, 0.58f, 0.62f};
+const Colour ropeColour{0.72f, 0.60f, 0.42f};
+const Colour pivotColour{0.80f, 0.18f, 0.20f};
+const Colour anchorColour{0.20f, 0.22f, 0.26f};
+const Colour labelColour{0.08f, 0.10f, 0.14f};
+
+Vec3 toVec3(const Eigen::Vector2d& v) { return Vec3(float(v.x()), float(v.y()), 0.0f); }
+Vec3 toVec3(const Eigen::Vector3d& v) { return v.cast<float>(); }
+Mat3 toMatrix(double angle) {
+  Mat3 r = Mat3::Identity();
+  r.topLeftCorner<2, 2>() = Eigen::Rotation2Df(float(angle)).toRotationMatrix();
+  return r;
+}
+Mat3 toMatrix(const Eigen::Quaterniond& q) { return q.toRotationMatrix().cast<float>(); }
+
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+// The half size of a body along each world axis, for bounds and the scene's scale.
+template <int D>
+float bodyRadius(const Body<D>& body) {
+  switch (body.shape.type) {
+    case ShapeType::Box: return float(body.shape.halfExtents.norm());
+    case ShapeType::Sphere: return float(body.shape.radius);
+    case ShapeType::Capsule: return float(body.shape.radius + body.shape.halfLength);
+    case ShapeType::Point: return 0.0f;
+  }
+  return 0.0f;
+}
+
+// The sizes everything else is drawn at, from the bodies: a rod's radius is a small
+// fraction of the scene, and never thicker than a quarter of the smallest body.
+struct Scale {
+  float rod = 0.05f;
+  float point = 0.1f;
+  float frontZ = 0.0f;  // 2D: constraints are drawn in front of every body
+};
+
+template <int D>
+Scale sceneScale(const World<D>& world) {
+  Eigen::AlignedBox3f box;
+  float smallest = std::numeric_limits<float>::infinity(), deepest = 0.0f;
+  for (const Body<D>& body : world.bodies()) {
+    const float r = bodyRadius(body);
+    const Vec3 p = toVec3(body.position);
+    box.extend(p - Vec3::Constant(r));
+    box.extend(p + Vec3::Constant(r));
+    if (r > 0.0f) smallest = std::min(smallest, r);
+    deepest = std::max(deepest, r);
+  }
+  Scale scale;
+  const float diagonal = box.isEmpty() ? 1.0f : std::max(box.sizes().norm(), 1e-3f);
+  scale.rod = 0.004f * diagonal;
+  if (std::isfinite(smallest)) scale.rod = std::min(scale.rod, 0.25f * smallest);
+  scale.point = std::max(2.5f * scale.rod, 0.008f * diagonal);
+  scale.frontZ = deepest + 3.0f * scale.rod;
+  return scale;
+}
+
+template <int D>
+void addBody(render::DrawList& list, const Body<D>& body, const Scale& scale) {
+  const Colour colour = body.isStatic() ? staticBodyColour : dynamicBodyColour;
+  const Vec3 centre = toVec3(body.position);
+  const Mat3 rotation = toMatrix(body.rotation);
+  switch (body.shape.type) {
+    case ShapeType::Box: {
+      Vec3 half = Vec3::Zero();
+      half.head<D>() = body.shape.halfExtents.template cast<float>();
+      // A 2D box is drawn as a slab a little thinner than its smaller side.
+      if constexpr (D == 2) half.z() = 0.3f * std::min(half.x(), half.y());
+      list.boxes.push_back({centre, rotation, half, colour});
+      break;
+    }
+    case ShapeType::Sphere:
+      list.spheres.push_back({centre, float(body.shape.radius), colour});
+      // A spoke shows a 2D circle turning.
+      if constexpr (D == 2) {
+        const float r = float(body.shape.radius);
+        list.tubes.push_back({centre + Vec3(0, 0, 1.02f * r), centre + rotation * Vec3(0.9f * r, 0, 0) + Vec3(0, 0, 1.02f * r),
+                              0.08f * r, anchorColour, true});
+      }
+      break;
+    case ShapeType::Capsule: {
+      const Vec3 axis = rotation * Vec3(float(body.shape.halfLength), 0, 0);
+      list.tubes.push_back({centre - axis, centre + axis, float(body.shape.radius), colour, true});
+      break;
+    }
+    case ShapeType::Point:
+      list.spheres.push_back({centre, scale.point, colour});
+      break;
+  }
+  const float r = std::max(bodyRadius(body), scale.point);
+  list.bounds.extend(centre - Vec3::Constant(r));
+  list.bounds.extend(centre + Vec3::Constant(r));
+}
+
+// A slack rope hangs as a parabola whose arc length is the rope's length: for a chord d
+// and spare length L - d, the sag s satisfies L ~ d + 8 s^2 / (3 d).
+void addSaggingRope(render::DrawList& list, const Vec3& a, const Vec3& b, float maxLength, const Vec3& down,
+                    float radius, const Colour& colour) {
+  const Vec3 chord = b - a;
+  const float d = chord.norm();
+  Vec3 sagDirection = down - (d > 0 ? chord.dot(down) / (d * d) : 0.0f) * chord;
+  if (sagDirection.norm() < 1e-6f) sagDirection = Vec3::UnitX();
+  sagDirection.normalize();
+  const float sag = std::min(std::sqrt(std::max(0.0f, 3.0f * d * (maxLength - d) / 8.0f)), 0.5f * maxLength);
+  constexpr int segments = 16;
+  Vec3 previous = a;
+  for (int i = 1; i <= segments; ++i) {
+    const float t = float(i) / float(segments);
+    const Vec3 point = a + t * chord + 4.0f * sag * t * (1.0f - t) * sagDirection;
+    list.tubes.push_back({previous, point, radius, colour, true});
+    previous = point;
+  }
+}
+
+template <int D>
+void addConstraint(render::DrawList& list, const World<D>& world, const Constraint<D>& constraint,
+                   const Scale& scale, const Colour& valueColour, bool coloured) {
+  const Body<D>& a = world.bodies()[size_t(constraint.bodyA())];
+  const Body<D>& b = world.bodies()[size_t(constraint.bodyB())];
+  Vec3 pa = toVec3(a.worldPoint(constraint.anchorA())), pb = toVec3(b.worldPoint(constraint.anchorB()));
+  if constexpr (D == 2) pa.z() = pb.z() = scale.frontZ;
+  const std::string type = constraint.typeName();
+  if (type == "ball_socket") {
+    if ((pb - pa).norm() > 0.5f * scale.rod) list.tubes.push_back({pa, pb, 0.5f * scale.rod, anchorColour, true});
+    list.spheres.push_back({pa, 1.8f * scale.rod, coloured ? valueColour : pivotColour});
+  } else {
+    const bool rope = type == "rope";
+    const float radius = rope ? 0.6f * scale.rod : scale.rod;
+    const Colour colour = coloured ? valueColour : (rope ? ropeColour : rodColour);
+    const auto* ropeConstraint = dynamic_cast<const RopeConstraint<D>*>(&constraint);
+    const float spare = ropeConstraint ? float(ropeConstraint->maxLength()) - (pb - pa).norm() : 0.0f;
+    if (ropeConstraint && spare > 0.5f * radius) {
+      Vec3 down = toVec3(world.settings().gravity);
+      down = down.norm() > 0 ? Vec3(down.normalized()) : Vec3(-Vec3::UnitY());
+      addSaggingRope(list, pa, pb, float(ropeConstraint->maxLength()), down, radius, colour);
+    } else {
+      list.tubes.push_back({pa, pb, radius, colour, true});
+    }
+    for (const Vec3& anchor : {pa, pb}) list.spheres.push_back({anchor, 1.4f * radius, anchorColour});
+  }
+  list.bounds.extend(pa);
+  list.bounds.extend(pb);
+}
+
+template <int D>
+double impulseMagnitude(const Constraint<D>& constraint) {
+  double sum = 0.0;
+  for (int i = 0; i < constraint.rowCount(); ++i) sum += constraint.lastStepImpulse()[size_t(i)] * constraint.lastStepImpulse()[size_t(i)];
+  return std::sqrt(sum);
+}
+
+template <int D>
+std::vector<std::string> overlayLines(const World<D>& world, const DrawOptions& options) {
+  const auto& s = world.settings();
+  char time[96];
+  std::snprintf(time, sizeof time, "t = %.3f s   step %ld", world.time(), long(world.stepCount()));
+  std::string solver = s.solver.type + ", " + std::to_string(s.solver.iterations) + " iterations, " +
+                       std::to_string(s.solver.substeps) + (s.solver.substeps == 1 ? " substep" : " substeps") +
+                       ", beta " + shortNumber(s.solver.beta) + ", warm start " + (s.solver.warmStart ? "on" : "off");
+  return {options.sceneName, time, solver, "max |C| = " + shortNumber(constraintErrors(world).max)};
+}
+
+}  // namespace
+
+template <int D>
+render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options) {
+  render::DrawList list;
+  list.dimension = D;
+  const Scale scale = sceneScale(world);
+  for (const Body<D>& body : world.bodies()) addBody(list, body, scale);
+
+  const auto& constraints = world.constraints();
+  std::vector<double> values(constraints.size(), 0.0);
+  double largest = 0.0;
+  if (options.colourBy != ColourBy::Type) {
+    for (size_t i = 0; i < constraints.size(); ++i) {
+      values[i] = options.colourBy == ColourBy::Error ? constraints[i]->positionError(world.bodies())
+                                                      : impulseMagnitude(*constraints[i]);
+      if (std::isfinite(values[i])) largest = std::max(largest, values[i]);
+    }
+    list.legend.visible = !constraints.empty();
+    list.legend.title = options.colourBy == ColourBy::Error ? "|C|" : "|lambda|";
+    list.legend.minimum = 0.0f;
+    list.legend.maximum = float(largest);
+  }
+  for (size_t i = 0; i < constraints.size(); ++i) {
+    const float t = largest > 0.0 ? float(values[i] / largest) : 0.0f;
+    addConstraint(list, world, *constraints[i], scale, render::colourMap(t), options.colourBy != ColourBy::Type);
+  }
+
+  // Labels, at most a readable number of them.
+  constexpr size_t maxLabels = 80;
+  if (options.bodyLabels) {
+    for (const Body<D>& body : world.bodies()) {
+      if (list.labels.size() >= maxLabels) break;
+      Vec3 anchor = toVec3(body.position);
+      anchor.y() += bodyRadius(body);
+      list.labels.push_back({anchor, body.name, labelColour});
+    }
+  }
+  if (options.constraintLabels) {
+    for (const auto& constraint : constraints) {
+      if (list.labels.size() >= maxLabels) break;
+      const Body<D>& a = world.bodies()[size_t(constraint->bodyA())];
+      const Body<D>& b = world.bodies()[size_t(constraint->bodyB())];
+      Vec3 middle = 0.5f * (toVec3(a.worldPoint(constraint->anchorA())) + toVec3(b.worldPoint(constraint->anchorB())));
+      if constexpr (D == 2) middle.z() = scale.frontZ;
+      list.labels.push_back({middle, constraint->name() + "  C " + shortNumber(constraint->positionError(world.bodies())) +
+                                         "  lambda " + shortNumber(impulseMagnitude(*constraint)),
+                             labelColour});
+    }
+  }
+  if (options.overlay) list.overlayLines = overlayLines(world, options);
+  return list;
+}
+
+bool parseColourBy(const std::string& text, ColourBy& colourBy) {
+  if (text == "type") colourBy = ColourBy::Type;
+  else if (text == "error") colourBy = ColourBy::Error;
+  else if (text == "lambda") colourBy = ColourBy::Impulse;
+  else return false;
+  return true;
+}
+
+template render::DrawList buildDrawList<2>(const World<2>&, const DrawOptions&);
+template render::DrawList buildDrawList<3>(const World<3>&, const DrawOptions&);
+
+}  // namespace tether::sandbox

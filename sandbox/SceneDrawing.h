@@ -1,0 +1,31 @@
+#pragma once
+// The draw list of a world: a pure function from bodies and constraints to the
+// renderer's primitives. Bodies are drawn as their shapes; rods and ropes as tubes
+// between their anchors (a slack rope sags by its spare length); anchors and pivots as
+// small spheres. Constraints are coloured by their error |C| or by |lambda|, with a
+// legend, or by their type.
+
+#include <string>
+
+#include "physics/world/World.h"
+#include "sandbox/render/DrawList.h"
+
+namespace tether::sandbox {
+
+enum class ColourBy { Type, Error, Impulse };
+
+struct DrawOptions {
+  ColourBy colourBy = ColourBy::Error;
+  bool bodyLabels = false;        // body names
+  bool constraintLabels = false;  // constraint names with C and lambda
+  bool overlay = false;           // scene name, time, solver settings, max |C|
+  std::string sceneName;          // for the overlay
+};
+
+template <int D>
+render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options);
+
+// Parses "type", "error" or "lambda"; false for anything else.
+bool parseColourBy(const std::string& text, ColourBy& colourBy);
+
+}  // namespace tether::sandbox

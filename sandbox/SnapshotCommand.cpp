@@ -1,0 +1,50 @@
+#include "sandbox/SnapshotCommand.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+
+#include "sandbox/CommandError.h"
+#include "sandbox/FrameView.h"
+#include "sandbox/NumberFormat.h"
+#include "sandbox/OutputFile.h"
+#include "sandbox/OffscreenFrames.h"
+
+namespace tether::sandbox {
+
+void addSnapshotCommand(CLI::App& app, SnapshotOptions& o) {
+  CLI::App* command = app.add_subcommand("snapshot", "Render one frame of a scene to PNG (off-screen)");
+  command->add_option("scene", o.scene, "Scene file or built-in scene name")->required();
+  command->add_option("--out", o.out, "PNG file to write")->required();
+  auto* time = command->add_option("--time", o.time, "Simulate this many seconds first (default 0)");
+  command->add_option("--step", o.step, "Simulate this many steps first")->excludes(time);
+  addSimulationOptions(*command, o.simulation, false);
+  addFrameOptions(*command, o.frame);
+}
+
+int snapshotCommand(const SnapshotOptions& o) {
+  OutputFile out(o.out, "snapshot");
+  Scene scene = loadSceneWithOptions(o.scene, o.simulation);
+  const FrameSettings settings = frameSettings(o.frame, scene.info.name, 1280, 720);
+  SimulationOptions duration;
+  duration.steps = o.step;
+  duration.time = o.time.value_or(0.0);
+  if (o.step) duration.time.reset();
+  return std::visit(
+      [&](auto& world) {
+        const long steps = stepsToRun(duration, scene.info, world.settings().dt);
+        for (long i = 0; i < steps; ++i) stepChecked(world);
+        OffscreenFrames frames(settings);
+        const render::DrawList list = buildDrawList(world, settings.draw);
+        const FrameView view = frameView(scene.info.camera, list.bounds, list.dimension, settings.width, settings.height);
+        out.stream() << render::encodePng(frames.render(list, view));
+        out.commit();
+        std::cout << scene.info.name << ": frame at t = " << formatNumber(world.time()) << " s (step "
+                  << world.stepCount() << ") written to " << out.path() << '\n';
+        return int(exitOk);
+      },
+      scene.world);
+}
+
+}  // namespace tether::sandbox

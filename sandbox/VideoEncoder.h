@@ -1,0 +1,42 @@
+#pragma once
+// A video file made by piping raw RGBA frames into ffmpeg (when it is installed): H.264
+// in MP4, or an animated GIF with a palette made for the clip. The file appears whole
+// when finish() succeeds, or not at all.
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "sandbox/OutputFile.h"
+#include "sandbox/render/Image.h"
+
+namespace tether::sandbox {
+
+class VideoEncoder {
+ public:
+  // Throws CommandError when the extension is not .mp4 or .gif, when ffmpeg is not on
+  // PATH, or when the file cannot be written.
+  VideoEncoder(const std::string& path, int width, int height, double framesPerSecond);
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+  ~VideoEncoder();
+
+  void addFrame(const render::Image& frame);
+  void finish();  // waits for ffmpeg; throws CommandError if it failed
+  const std::string& path() const { return output_.path(); }
+  long frameCount() const { return frames_; }
+
+ private:
+  OutputFile output_;
+  int width_, height_;
+  std::FILE* pipe_ = nullptr;
+  long frames_ = 0;
+};
+
+// The ffmpeg program on PATH, or empty when there is none.
+std::string findFfmpeg();
+
+// "mp4", "gif", or empty for anything else (case-insensitive).
+std::string videoFormat(const std::string& path);
+
+}  // namespace tether::sandbox

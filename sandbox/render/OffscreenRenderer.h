@@ -1,0 +1,40 @@
+#pragma once
+// Frames without a window: an OSMesa context, the scene renderer, the text layer, and
+// a frame target of a fixed size. render() returns the finished frame as an image.
+
+#include <functional>
+#include <memory>
+
+#include "sandbox/render/Camera.h"
+#include "sandbox/render/DrawList.h"
+#include "sandbox/render/Image.h"
+
+namespace tether::render {
+
+class OffscreenContext;
+class SceneRenderer;
+class ImGuiLayer;
+class FrameTarget;
+
+class OffscreenRenderer {
+ public:
+  OffscreenRenderer(int width, int height);  // throws RenderError
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+  ~OffscreenRenderer();
+
+  int width() const;
+  int height() const;
+
+  // panels, when given, adds ImGui windows to the frame before it is drawn.
+  Image render(const DrawList& list, const Grid& grid, const Camera& camera,
+               const std::function<void()>& panels = {});
+
+ private:
+  std::unique_ptr<OffscreenContext> context_;
+  std::unique_ptr<SceneRenderer> scene_;
+  std::unique_ptr<ImGuiLayer> imgui_;
+  std::unique_ptr<FrameTarget> target_;
+};
+
+}  // namespace tether::render

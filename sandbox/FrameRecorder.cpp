@@ -45,14 +45,22 @@ FrameRecorder::FrameRecorder(const FrameOutputs& outputs, const FrameSettings& s
   }
 }
 
+FrameRecorder::~FrameRecorder() {
+  if (pendingPng_.valid()) pendingPng_.wait();  // an error is already being reported
+}
+
 void FrameRecorder::record(const render::DrawList& list, const FrameView& view) {
-  const render::Image image = frames_.render(list, view);
-  if (!outputs_.folder.empty()) {
-    OutputFile file((fs::path(outputs_.folder) / frameFileName(recorded_)).string(), "frame");
-    file.stream() << render::encodePng(image);
-    file.commit();
-  }
+  render::Image image = frames_.render(list, view);
   if (video_) video_->addFrame(image);
+  if (!outputs_.folder.empty()) {
+    if (pendingPng_.valid()) pendingPng_.get();  // rethrows a failed write
+    const std::string path = (fs::path(outputs_.folder) / frameFileName(recorded_)).string();
+    pendingPng_ = std::async(std::launch::async, [path, frame = std::move(image)] {
+      OutputFile file(path, "frame");
+      file.stream() << render::encodePng(frame);
+      file.commit();
+    });
+  }
   ++recorded_;
   const auto now = std::chrono::steady_clock::now();
   if (now - lastProgress_ > std::chrono::seconds(2)) {
@@ -63,6 +71,7 @@ void FrameRecorder::record(const render::DrawList& list, const FrameView& view) 
 }
 
 void FrameRecorder::finish() {
+  if (pendingPng_.valid()) pendingPng_.get();
   if (video_) video_->finish();
   if (!outputs_.folder.empty()) {
     std::cout << "  " << recorded_ << " frames written to " << outputs_.folder << "/frame_NNNNNN.png\n";

@@ -4,6 +4,7 @@
 // frames of a video. Progress goes to stderr for long runs.
 
 #include <chrono>
+#include <future>
 #include <memory>
 #include <string>
 
@@ -31,7 +32,8 @@ class FrameRecorder {
   long frameCount() const { return frameCount_; }
 
   void record(const render::DrawList& list, const FrameView& view);
-  void finish();  // the video is committed here
+  void finish();  // the last PNG is waited for and the video is committed here
+  ~FrameRecorder();
 
  private:
   FrameOutputs outputs_;
@@ -41,6 +43,9 @@ class FrameRecorder {
   OffscreenFrames frames_;
   std::unique_ptr<VideoEncoder> video_;
   std::chrono::steady_clock::time_point lastProgress_;
+  // The previous frame's PNG, encoded and written on another thread while the next
+  // frame is simulated and drawn.
+  std::future<void> pendingPng_;
 };
 
 }  // namespace tether::sandbox

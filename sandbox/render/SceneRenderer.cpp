@@ -40,7 +40,10 @@ void appendLine(std::vector<float>& out, const Vec3& a, const Vec3& b, const Col
 SceneRenderer::SceneRenderer()
     : meshProgram_("mesh.vert", "mesh.frag"), lineProgram_("line.vert", "line.frag") {
   cube_ = makeMesh(unitCube());
-  sphere_ = makeMesh(unitSphere(20, 40));
+  // Two levels of detail: llvmpipe transforms vertices on the CPU, and the many small
+  // spheres (anchors, round tube ends) need few of them.
+  fineSphere_ = makeMesh(unitSphere(24, 48));
+  coarseSphere_ = makeMesh(unitSphere(8, 16));
   cylinder_ = makeMesh(unitCylinder(24));
   glGenVertexArrays(1, &lineArray_);
   glGenBuffers(1, &lineBuffer_);
@@ -54,7 +57,7 @@ SceneRenderer::SceneRenderer()
 }
 
 SceneRenderer::~SceneRenderer() {
-  for (Mesh* mesh : {&cube_, &sphere_, &cylinder_}) {
+  for (Mesh* mesh : {&cube_, &fineSphere_, &coarseSphere_, &cylinder_}) {
     glDeleteVertexArrays(1, &mesh->vertexArray);
     GLuint buffers[] = {mesh->vertexBuffer, mesh->indexBuffer, mesh->instanceBuffer};
     glDeleteBuffers(3, buffers);
@@ -144,12 +147,20 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
   glEnable(GL_MULTISAMPLE);
 
   cubeInstances_.clear();
-  sphereInstances_.clear();
+  fineSphereInstances_.clear();
+  coarseSphereInstances_.clear();
   cylinderInstances_.clear();
+  // A sphere under about 10 pixels across gets the coarse mesh.
+  const float pixelsPerMetreAtUnitDistance =
+      float(height) / (camera.orthographic ? camera.orthoHeight : 2.0f * std::tan(0.5f * camera.fovYDegrees * 3.14159265f / 180.0f));
+  const Eigen::Vector3f eye = camera.eye();
+  auto addSphere = [&](const Vec3& centre, float radius, const Colour& colour) {
+    const float distance = camera.orthographic ? 1.0f : std::max((centre - eye).norm(), 1e-6f);
+    const bool small = 2.0f * radius * pixelsPerMetreAtUnitDistance / distance < 10.0f;
+    appendInstance(small ? coarseSphereInstances_ : fineSphereInstances_, Mat3::Identity(), Vec3::Constant(radius), centre, colour);
+  };
   for (const SolidBox& box : list.boxes) appendInstance(cubeInstances_, box.rotation, box.halfExtents, box.centre, box.colour);
-  for (const SolidSphere& s : list.spheres) {
-    appendInstance(sphereInstances_, Mat3::Identity(), Vec3::Constant(s.radius), s.centre, s.colour);
-  }
+  for (const SolidSphere& s : list.spheres) addSphere(s.centre, s.radius, s.colour);
   for (const Tube& tube : list.tubes) {
     const Vec3 span = tube.to - tube.from;
     const float length = span.norm();
@@ -158,9 +169,7 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
                      tube.from, tube.colour);
     }
     if (tube.roundEnds) {
-      for (const Vec3& end : {tube.from, tube.to}) {
-        appendInstance(sphereInstances_, Mat3::Identity(), Vec3::Constant(tube.radius), end, tube.colour);
-      }
+      for (const Vec3& end : {tube.from, tube.to}) addSphere(end, tube.radius, tube.colour);
     }
   }
 
@@ -177,7 +186,6 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
 
   meshProgram_.use();
   glUniformMatrix4fv(meshProgram_.uniform("viewProjection"), 1, GL_FALSE, viewProjection.data());
-  const Eigen::Vector3f eye = camera.eye();
   glUniform3f(meshProgram_.uniform("eyePosition"), eye.x(), eye.y(), eye.z());
   // Key light from over the viewer's left shoulder, a little above.
   const Eigen::Matrix4f view = camera.view();
@@ -186,7 +194,8 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
   const Eigen::Vector3f light = (-0.45f * right + 0.6f * up + 0.8f * back + 0.4f * Eigen::Vector3f::UnitY()).normalized();
   glUniform3f(meshProgram_.uniform("lightDirection"), light.x(), light.y(), light.z());
   drawInstances(cube_, cubeInstances_);
-  drawInstances(sphere_, sphereInstances_);
+  drawInstances(fineSphere_, fineSphereInstances_);
+  drawInstances(coarseSphere_, coarseSphereInstances_);
   drawInstances(cylinder_, cylinderInstances_);
   glBindVertexArray(0);
 }

@@ -34,10 +34,10 @@ class SceneRenderer {
 
   ShaderProgram meshProgram_;
   ShaderProgram lineProgram_;
-  Mesh cube_, sphere_, cylinder_;
+  Mesh cube_, fineSphere_, coarseSphere_, cylinder_;
   GLuint lineArray_ = 0, lineBuffer_ = 0;
   // Per-frame instance data, kept to reuse their memory.
-  std::vector<float> cubeInstances_, sphereInstances_, cylinderInstances_, lineVertices_;
+  std::vector<float> cubeInstances_, fineSphereInstances_, coarseSphereInstances_, cylinderInstances_, lineVertices_;
 };
 
 }  // namespace tether::render

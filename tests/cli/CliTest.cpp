@@ -239,11 +239,8 @@ TEST_F(Cli, BadOptionValues) {
 }
 
 TEST_F(Cli, CommandsStillToComeSaySoAndFail) {
-  expectOneLineError(run("view pendulum"), 1, "not yet available");
-  expectOneLineError(run("snapshot pendulum --out x.png"), 1, "not yet available");
   expectOneLineError(run("bench --quick"), 1, "not yet available");
   expectOneLineError(run("run pendulum --trace " + (dir_ / "t.csv").string()), 1, "not yet available");
-  expectOneLineError(run("run pendulum --frames " + dir_.string()), 1, "not yet available");
   EXPECT_TRUE(filesInDir().empty());
 }
 

@@ -73,6 +73,9 @@ add_library(tether_sandbox STATIC
   SnapshotCommand.cpp
   StateWriter.cpp
   VideoEncoder.cpp
+  ViewCommand.cpp
+  panels/ControlPanel.cpp
+  window/Window.cpp
 )
 target_compile_definitions(tether_sandbox PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
 target_include_directories(tether_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

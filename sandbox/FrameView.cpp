@@ -14,4 +14,30 @@ FrameView frameView(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, i
   return view;
 }
 
+Eigen::AlignedBox3f boundsOverRun(const std::string& sceneArgument, const SimulationOptions& simulation, long steps,
+                                  long every, const DrawOptions& draw) {
+  Scene scene = loadSceneWithOptions(sceneArgument, simulation);
+  return std::visit(
+      [&](auto& world) {
+        Eigen::AlignedBox3f bounds = buildDrawList(world, draw).bounds;
+        for (long i = 1; i <= steps; ++i) {
+          world.step();
+          if (!world.isFinite()) break;  // the real run reports it
+          if (i % every == 0 || i == steps) {
+            const Eigen::AlignedBox3f frame = buildDrawList(world, draw).bounds;
+            if (frame.min().allFinite() && frame.max().allFinite()) bounds.extend(frame);
+          }
+        }
+        return bounds;
+      },
+      scene.world);
+}
+
+long framingSteps(const SimulationOptions& simulation, const SceneInfo& info, double dt, long atLeast) {
+  SimulationOptions sceneDuration = simulation;
+  sceneDuration.steps.reset();
+  sceneDuration.time.reset();
+  return std::max(atLeast, stepsToRun(sceneDuration, info, dt));
+}
+
 }  // namespace tether::sandbox

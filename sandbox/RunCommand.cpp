@@ -36,27 +36,6 @@ void checkOptions(const RunOptions& options) {
   }
 }
 
-// The bounds of everything drawn over all the frames a run records, so that its camera
-// frames the whole motion (a bridge sags below where it starts) and never jumps. A
-// first pass over the same deterministic simulation.
-Eigen::AlignedBox3f runBounds(const RunOptions& options, long steps, const DrawOptions& draw) {
-  Scene scene = loadSceneWithOptions(options.scene, options.simulation);
-  return std::visit(
-      [&](auto& world) {
-        Eigen::AlignedBox3f bounds = buildDrawList(world, draw).bounds;
-        for (long i = 1; i <= steps; ++i) {
-          world.step();
-          if (!world.isFinite()) break;  // the real run reports it
-          if (i % options.every == 0) {
-            const Eigen::AlignedBox3f frame = buildDrawList(world, draw).bounds;
-            if (frame.min().allFinite() && frame.max().allFinite()) bounds.extend(frame);
-          }
-        }
-        return bounds;
-      },
-      scene.world);
-}
-
 template <int D>
 int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) {
   const long steps = stepsToRun(options.simulation, info, world.settings().dt);
@@ -74,7 +53,8 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) 
     frameLook = frameSettings(options.frame, info.name, gifOnly ? 640 : 1280, gifOnly ? 360 : 720);
     recorder = std::make_unique<FrameRecorder>(FrameOutputs{options.frames, options.video, options.every},
                                                frameLook, steps, world.settings().dt);
-    view = frameView(info.camera, runBounds(options, steps, frameLook.draw), D, frameLook.width, frameLook.height);
+    view = frameView(info.camera, boundsOverRun(options.scene, options.simulation, steps, options.every, frameLook.draw), D,
+                     frameLook.width, frameLook.height);
   }
   auto recordFrame = [&] {
     if (recorder && recorder->wantsFrame(world.stepCount())) recorder->record(buildDrawList(world, frameLook.draw), view);

@@ -37,7 +37,10 @@ int snapshotCommand(const SnapshotOptions& o) {
         for (long i = 0; i < steps; ++i) stepChecked(world);
         OffscreenFrames frames(settings);
         const render::DrawList list = buildDrawList(world, settings.draw);
-        const FrameView view = frameView(scene.info.camera, list.bounds, list.dimension, settings.width, settings.height);
+        // Framed like the scene's video and its window: on the whole run.
+        const long framing = framingSteps(o.simulation, scene.info, world.settings().dt, steps);
+        const FrameView view = frameView(scene.info.camera, boundsOverRun(o.scene, o.simulation, framing, 1, settings.draw),
+                                         list.dimension, settings.width, settings.height);
         out.stream() << render::encodePng(frames.render(list, view));
         out.commit();
         std::cout << scene.info.name << ": frame at t = " << formatNumber(world.time()) << " s (step "

@@ -18,6 +18,7 @@
 #include "sandbox/RunCommand.h"
 #include "sandbox/SceneCatalog.h"
 #include "sandbox/SnapshotCommand.h"
+#include "sandbox/ViewCommand.h"
 
 namespace {
 
@@ -81,10 +82,8 @@ int main(int argc, char** argv) {
   SnapshotOptions snapshot;
   addSnapshotCommand(app, snapshot);
 
-  std::string viewScene;
-  CLI::App* view = app.add_subcommand("view", "Open a window (not yet available)");
-  view->add_option("scene", viewScene);
-  view->allow_extras();
+  ViewOptions view;
+  addViewCommand(app, view);
   CLI::App* bench = app.add_subcommand("bench", "Speed against error (not yet available)");
   bench->allow_extras();
   // Set after the subcommands so they do not inherit it: an unknown command is reported
@@ -116,7 +115,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("list")) return listCommand();
     if (app.got_subcommand("run")) return runCommand(run);
-    if (app.got_subcommand("view")) notYetAvailable("view", " (no renderer yet)");
+    if (app.got_subcommand("view")) return viewCommand(view);
     if (app.got_subcommand("snapshot")) return snapshotCommand(snapshot);
     if (app.got_subcommand("bench")) notYetAvailable("bench", "");
   } catch (const CommandError& e) {

@@ -1,0 +1,264 @@
+#include "sandbox/ViewCommand.h"
+
+#include <CLI/CLI.hpp>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "physics/solvers/SolverFactory.h"
+#include "physics/world/Measures.h"
+#include "sandbox/CommandError.h"
+#include "sandbox/FrameView.h"
+#include "sandbox/OutputFile.h"
+#include "sandbox/SceneCatalog.h"
+#include "sandbox/panels/ControlPanel.h"
+#include "sandbox/render/FrameTarget.h"
+#include "sandbox/render/RenderError.h"
+#include "sandbox/render/SceneRenderer.h"
+#include "sandbox/render/TextLayer.h"
+#include "sandbox/window/Window.h"
+
+namespace tether::sandbox {
+
+namespace {
+
+// Mouse and wheel move the camera: 3D orbits (left drag), pans (right drag) and zooms;
+// 2D pans (any drag) and zooms.
+void moveCamera(render::Camera& camera, const window::WindowInput& input, int height) {
+  const float zoom = std::pow(0.9f, input.scroll);
+  if (camera.orthographic) {
+    const float metresPerPixel = camera.orthoHeight / float(height);
+    camera.target.x() -= (input.dragX + input.panX) * metresPerPixel;
+    camera.target.y() += (input.dragY + input.panY) * metresPerPixel;
+    camera.orthoHeight *= zoom;
+    return;
+  }
+  camera.yawDegrees -= 0.3f * input.dragX;
+  camera.pitchDegrees = std::clamp(camera.pitchDegrees + 0.3f * input.dragY, -89.0f, 89.0f);
+  camera.distance *= zoom;
+  const float metresPerPixel = 2.0f * camera.distance * std::tan(0.5f * camera.fovYDegrees * 3.14159265f / 180.0f) / float(height);
+  const Eigen::Matrix4f view = camera.view();
+  const Eigen::Vector3f right = view.block<1, 3>(0, 0).transpose(), up = view.block<1, 3>(1, 0).transpose();
+  camera.target += (-input.panX * right + input.panY * up) * metresPerPixel;
+}
+
+class ViewSession {
+ public:
+  ViewSession(const ViewOptions& options, window::Window& window)
+      : options_(options), window_(window), sceneId_(options.scene) {
+    controls_.playing = !options.paused;
+    load(options.simulation, true);
+  }
+
+  void run() {
+    long frames = 0;
+    while (!window_.shouldClose()) {
+      const window::WindowInput input = window_.beginFrame();
+      int width = 0, height = 0;
+      window_.framebufferSize(width, height);
+      if (width < 1 || height < 1) {  // minimised
+        window_.drawUi();
+        window_.present();
+        continue;
+      }
+      if (!target_ || target_->width() != width || target_->height() != height) {
+        target_ = std::make_unique<render::FrameTarget>(width, height);
+      }
+      // Last frame's requests first, then the step, then the panel shows the result.
+      handleKeys(input);
+      act(width, height);
+      std::visit([&](auto& world) { advance(world); }, scene_->world);
+      moveCamera(view_.camera, input, height);
+      if (!options_.hideUi) {
+        drawControlPanel(controls_, status(), sceneIds_, availableSolvers());
+      }
+
+      const render::DrawList list =
+          std::visit([&](auto& world) { return buildDrawList(world, controls_.draw); }, scene_->world);
+      target_->bindForScene();
+      renderer_.draw(list, view_.grid, view_.camera, width, height);
+      target_->resolveAndBindForOverlay();
+      target_->copyToWindow();
+      render::drawTextLayer(ImGui::GetBackgroundDrawList(), list, view_.camera, width, height);
+      window_.drawUi();
+      ++frames;
+      if (options_.exitAfter > 0 && frames >= options_.exitAfter) {
+        if (!options_.screenshot.empty()) saveScreenshot(width, height);
+        break;
+      }
+      window_.present();
+    }
+  }
+
+ private:
+  void load(const SimulationOptions& simulation, bool reframe) {
+    scene_ = std::make_unique<Scene>(loadSceneWithOptions(sceneId_, simulation));
+    std::visit([&](auto& world) { controls_.solver = world.settings().solver; }, scene_->world);
+    if (controls_.draw.sceneName.empty() || reframe) {
+      const FrameSettings settings = frameSettings(options_.frame, scene_->info.name, 1, 1);
+      controls_.draw = settings.draw;
+    }
+    controls_.draw.sceneName = scene_->info.name;
+    message_.clear();
+    needsFraming_ = reframe;
+  }
+
+  void handleKeys(const window::WindowInput& input) {
+    if (input.togglePlay) controls_.playing = !controls_.playing;
+    if (input.stepOnce) ++controls_.stepRequests;
+    if (input.restart) controls_.restartRequested = true;
+  }
+
+  // What the panel asked for.
+  void act(int width, int height) {
+    if (!controls_.sceneRequest.empty()) {
+      sceneId_ = controls_.sceneRequest;
+      controls_.sceneRequest.clear();
+      loadOrReport(options_.simulation, true);
+    }
+    if (controls_.restartRequested) {
+      controls_.restartRequested = false;
+      // A restart keeps the panel's solver settings: the point is to compare them.
+      loadOrReport(currentSimulation(), false);
+    }
+    if (controls_.solverChanged) {
+      controls_.solverChanged = false;
+      std::visit(
+          [&](auto& world) {
+            auto settings = world.settings();
+            settings.solver = controls_.solver;
+            world.setSettings(settings);
+          },
+          scene_->world);
+    }
+    if (needsFraming_ || controls_.reframeRequested) {
+      controls_.reframeRequested = false;
+      needsFraming_ = false;
+      // Framed like the scene's snapshots and videos: on the whole run of the scene.
+      const Eigen::AlignedBox3f bounds = std::visit(
+          [&](auto& world) {
+            const long steps = framingSteps(options_.simulation, scene_->info, world.settings().dt, 0);
+            if (world.stepCount() == 0) return boundsOverRun(sceneId_, currentSimulation(), steps, 1, controls_.draw);
+            return buildDrawList(world, controls_.draw).bounds;  // "Frame" later: what is there now
+          },
+          scene_->world);
+      view_ = frameView(scene_->info.camera, bounds, scene_->info.dimension, width, height);
+    }
+  }
+
+  // The command line's options with the panel's solver settings.
+  SimulationOptions currentSimulation() const {
+    SimulationOptions simulation = options_.simulation;
+    simulation.solver = controls_.solver.type;
+    simulation.iterations = controls_.solver.iterations;
+    simulation.substeps = controls_.solver.substeps;
+    simulation.beta = controls_.solver.beta;
+    simulation.warmStart = controls_.solver.warmStart ? "on" : "off";
+    return simulation;
+  }
+
+  void loadOrReport(const SimulationOptions& simulation, bool reframe) {
+    try {
+      load(simulation, reframe);
+    } catch (const CommandError& e) {
+      message_ = e.what();
+      controls_.playing = false;
+    }
+  }
+
+  template <int D>
+  void advance(World<D>& world) {
+    int steps = controls_.stepRequests;
+    controls_.stepRequests = 0;
+    if (controls_.playing) {
+      pendingSteps_ += controls_.speed;
+      steps += int(pendingSteps_);
+      pendingSteps_ -= std::floor(pendingSteps_);
+    }
+    try {
+      for (int i = 0; i < steps; ++i) stepChecked(world);
+    } catch (const CommandError& e) {
+      message_ = e.what();
+      controls_.playing = false;
+    }
+  }
+
+  ViewStatus status() const {
+    ViewStatus s;
+    s.sceneName = scene_->info.name;
+    s.sceneId = sceneId_;
+    s.dimension = scene_->info.dimension;
+    s.message = message_;
+    std::visit(
+        [&](const auto& world) {
+          s.time = world.time();
+          s.step = world.stepCount();
+          s.maxError = constraintErrors(world).max;
+          s.energy = kineticEnergy(world) + potentialEnergy(world);
+        },
+        scene_->world);
+    return s;
+  }
+
+  void saveScreenshot(int width, int height) {
+    OutputFile file(options_.screenshot, "screenshot");
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    file.stream() << render::encodePng(render::readFramebuffer(width, height));
+    file.commit();
+    std::cout << "screenshot written to " << file.path() << '\n';
+  }
+
+  const ViewOptions& options_;
+  window::Window& window_;
+  std::string sceneId_;
+  std::vector<std::string> sceneIds_ = builtinSceneIds();
+  std::unique_ptr<Scene> scene_;
+  ViewControls controls_;
+  FrameView view_;
+  bool needsFraming_ = true;
+  double pendingSteps_ = 0.0;
+  std::string message_;
+  render::SceneRenderer renderer_;
+  std::unique_ptr<render::FrameTarget> target_;
+};
+
+}  // namespace
+
+void addViewCommand(CLI::App& app, ViewOptions& o) {
+  CLI::App* command = app.add_subcommand("view", "Open a scene in a window with the control panel");
+  command->add_option("scene", o.scene, "Scene file or built-in scene name")->required();
+  command->add_option("--screenshot", o.screenshot, "With --exit-after: capture the window to this PNG");
+  command->add_option("--exit-after", o.exitAfter, "Close after this many frames");
+  command->add_flag("--paused", o.paused, "Start paused");
+  command->add_flag("--hide-ui", o.hideUi, "No panels: only the scene, as `snapshot` draws it");
+  addSimulationOptions(*command, o.simulation, false);
+  addFrameOptions(*command, o.frame);
+}
+
+int viewCommand(const ViewOptions& o) {
+  if (o.exitAfter < 0) throw CommandError("--exit-after: expected a whole number of frames >= 0");
+  if (!o.screenshot.empty() && o.exitAfter == 0) throw CommandError("--screenshot needs --exit-after N");
+  const FrameSettings size = frameSettings(o.frame, o.scene, 1280, 720);
+  // Bad input is reported before a window opens; the screenshot path is checked too.
+  loadSceneWithOptions(o.scene, o.simulation);
+  if (!o.screenshot.empty()) OutputFile probe(o.screenshot, "screenshot");
+  if (!window::displayAvailable()) {
+    throw CommandError("no display: `sandbox view` needs a window (set DISPLAY, or run under `xvfb-run -a`); "
+                       "without one use `sandbox snapshot SCENE --out F.png` or `sandbox run SCENE --frames DIR`");
+  }
+  try {
+    window::Window window("Tether: " + o.scene, size.width, size.height);
+    ViewSession session(o, window);
+    session.run();
+  } catch (const render::RenderError& e) {
+    throw CommandError(std::string("the window could not be opened: ") + e.what() +
+                       "; use `sandbox snapshot` or `sandbox run --frames` instead");
+  }
+  return exitOk;
+}
+
+}  // namespace tether::sandbox

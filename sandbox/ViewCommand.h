@@ -1,0 +1,26 @@
+#pragma once
+// `sandbox view SCENE`: the scene in a window (GLFW) with the control panel. Without a
+// display it says so, points to `snapshot` and `run --frames`, and exits with status 1.
+// --screenshot F.png --exit-after N captures the window after N frames and quits (tests).
+
+#include <string>
+
+#include "sandbox/FrameOptions.h"
+#include "sandbox/SimulationOptions.h"
+
+namespace tether::sandbox {
+
+struct ViewOptions {
+  std::string scene;
+  std::string screenshot;
+  long exitAfter = 0;  // frames; 0 runs until the window is closed
+  bool paused = false;
+  bool hideUi = false;
+  SimulationOptions simulation;
+  FrameOptions frame;
+};
+
+void addViewCommand(CLI::App& app, ViewOptions& options);
+int viewCommand(const ViewOptions& options);
+
+}  // namespace tether::sandbox

@@ -1,0 +1,83 @@
+#include "sandbox/panels/ControlPanel.h"
+
+#include <imgui.h>
+
+namespace tether::sandbox {
+
+namespace {
+
+// A combo box over names; returns true when the user picked a different one.
+bool nameCombo(const char* label, std::string& current, const std::vector<std::string>& names) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, current.c_str())) {
+    for (const std::string& name : names) {
+      const bool selected = name == current;
+      if (ImGui::Selectable(name.c_str(), selected) && !selected) {
+        current = name;
+        changed = true;
+      }
+      if (selected) ImGui::SetItemDefaultFocus();
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+}  // namespace
+
+void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vector<std::string>& sceneIds,
+                      const std::vector<std::string>& solverNames) {
+  // Top right: the overlay text is top left and the legend bottom right.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - 10.0f, 10.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Tether");
+
+  std::string scene = status.sceneId;
+  if (nameCombo("scene", scene, sceneIds)) c.sceneRequest = scene;
+  ImGui::Text("%s (%dD)", status.sceneName.c_str(), status.dimension);
+  ImGui::Text("t = %.3f s   step %ld", status.time, status.step);
+  ImGui::Text("max |C| = %.3g   energy %.4g J", status.maxError, status.energy);
+  if (!status.message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1.0f), "%s", status.message.c_str());
+
+  ImGui::Separator();
+  if (ImGui::Button(c.playing ? "Pause" : "Play")) c.playing = !c.playing;
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) ++c.stepRequests;
+  ImGui::SameLine();
+  if (ImGui::Button("Restart")) c.restartRequested = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Frame")) c.reframeRequested = true;
+  ImGui::SliderFloat("speed", &c.speed, 0.05f, 8.0f, "%.2f steps/frame", ImGuiSliderFlags_Logarithmic);
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Solver (applies from the next step)");
+  if (nameCombo("solver", c.solver.type, solverNames)) c.solverChanged = true;
+  c.solverChanged |= ImGui::SliderInt("iterations", &c.solver.iterations, 0, 100);
+  c.solverChanged |= ImGui::SliderInt("substeps", &c.solver.substeps, 1, 32);
+  float beta = float(c.solver.beta);
+  if (ImGui::SliderFloat("beta", &beta, 0.0f, 1.0f, "%.3f")) {
+    c.solver.beta = beta;
+    c.solverChanged = true;
+  }
+  c.solverChanged |= ImGui::Checkbox("warm start", &c.solver.warmStart);
+
+  ImGui::Separator();
+  int colourBy = int(c.draw.colourBy);
+  ImGui::TextUnformatted("Colour constraints by");
+  ImGui::RadioButton("type", &colourBy, int(ColourBy::Type));
+  ImGui::SameLine();
+  ImGui::RadioButton("|C|", &colourBy, int(ColourBy::Error));
+  ImGui::SameLine();
+  ImGui::RadioButton("|lambda|", &colourBy, int(ColourBy::Impulse));
+  c.draw.colourBy = ColourBy(colourBy);
+  ImGui::Checkbox("body names", &c.draw.bodyLabels);
+  ImGui::SameLine();
+  ImGui::Checkbox("constraint values", &c.draw.constraintLabels);
+  ImGui::Checkbox("overlay", &c.draw.overlay);
+  ImGui::TextDisabled("drag: %s   wheel: zoom   space: play   S: step   R: restart",
+                      status.dimension == 3 ? "orbit, right drag: pan" : "pan");
+  ImGui::End();
+}
+
+}  // namespace tether::sandbox

@@ -1,0 +1,113 @@
+#include "sandbox/window/Window.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include <cstdlib>
+
+#include "sandbox/render/GlLoader.h"
+#include "sandbox/render/RenderError.h"
+
+namespace tether::window {
+
+namespace {
+
+double scrollThisFrame = 0.0;
+
+void onScroll(GLFWwindow* window, double xOffset, double yOffset) {
+  ImGui_ImplGlfw_ScrollCallback(window, xOffset, yOffset);
+  if (!ImGui::GetIO().WantCaptureMouse) scrollThisFrame += yOffset;
+}
+
+}  // namespace
+
+bool displayAvailable() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x11 && *x11) || (wayland && *wayland);
+}
+
+Window::Window(const std::string& title, int width, int height) {
+  if (!displayAvailable() || !glfwInit()) {
+    throw render::RenderError("no display to open a window on");
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw render::RenderError("GLFW could not open a window with OpenGL 3.3 core");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  try {
+    render::loadGlFunctions(reinterpret_cast<render::GlProcedureLookup>(&glfwGetProcAddress));
+    int framebufferHeight = height;
+    glfwGetFramebufferSize(window_, &width, &framebufferHeight);
+    imgui_ = std::make_unique<render::ImGuiLayer>(render::ImGuiLayer::fontPixelsFor(framebufferHeight));
+  } catch (...) {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    throw;
+  }
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  glfwSetScrollCallback(window_, onScroll);
+  glfwGetCursorPos(window_, &lastX_, &lastY_);
+}
+
+Window::~Window() {
+  ImGui_ImplGlfw_Shutdown();
+  imgui_.reset();
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
+
+void Window::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+
+WindowInput Window::beginFrame() {
+  scrollThisFrame = 0.0;
+  glfwPollEvents();
+  ImGui_ImplGlfw_NewFrame();
+  int width = 0, height = 0;
+  framebufferSize(width, height);
+  imgui_->beginFrame(width, height);
+
+  WindowInput input;
+  double x = 0.0, y = 0.0;
+  glfwGetCursorPos(window_, &x, &y);
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse) {
+    const float dx = float(x - lastX_), dy = float(y - lastY_);
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+      input.dragX = dx;
+      input.dragY = dy;
+    }
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+        glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS) {
+      input.panX = dx;
+      input.panY = dy;
+    }
+    input.scroll = float(scrollThisFrame);
+  }
+  lastX_ = x;
+  lastY_ = y;
+  if (!io.WantCaptureKeyboard) {
+    // ImGui 1.86 indexes keys by the platform's key codes (GLFW's here).
+    input.togglePlay = ImGui::IsKeyPressed(GLFW_KEY_SPACE, false);
+    input.stepOnce = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) || ImGui::IsKeyPressed(GLFW_KEY_S);
+    input.restart = ImGui::IsKeyPressed(GLFW_KEY_R, false);
+  }
+  return input;
+}
+
+void Window::drawUi() { imgui_->render(); }
+
+void Window::present() { glfwSwapBuffers(window_); }
+
+}  // namespace tether::window

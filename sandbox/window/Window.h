@@ -1,0 +1,49 @@
+#pragma once
+// A GLFW window with an OpenGL 3.3 core context, GL functions loaded for it (glad), and
+// Dear ImGui's GLFW platform backend on top of the ImGuiLayer. The only file that
+// includes GLFW.
+
+#include <memory>
+#include <string>
+
+#include "sandbox/render/ImGuiLayer.h"
+
+struct GLFWwindow;
+
+namespace tether::window {
+
+// What the user did with the mouse and keys this frame, outside the ImGui panels.
+struct WindowInput {
+  float dragX = 0.0f, dragY = 0.0f;  // left button drag, pixels
+  float panX = 0.0f, panY = 0.0f;    // right or middle button drag, pixels
+  float scroll = 0.0f;               // wheel notches, positive away from the user
+  bool togglePlay = false;           // space
+  bool stepOnce = false;             // right arrow or S
+  bool restart = false;              // R
+};
+
+class Window {
+ public:
+  // Throws render::RenderError when there is no display or no OpenGL 3.3.
+  Window(const std::string& title, int width, int height);
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  ~Window();
+
+  bool shouldClose() const;
+  // Polls events and starts the ImGui frame; returns this frame's input.
+  WindowInput beginFrame();
+  void framebufferSize(int& width, int& height) const;
+  void drawUi();   // this frame's ImGui into the window's back buffer
+  void present();  // swap buffers
+
+ private:
+  GLFWwindow* window_ = nullptr;
+  std::unique_ptr<render::ImGuiLayer> imgui_;
+  double lastX_ = 0.0, lastY_ = 0.0;
+};
+
+// Whether a display is there to open a window on (X11 or Wayland).
+bool displayAvailable();
+
+}  // namespace tether::window

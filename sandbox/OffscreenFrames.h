@@ -18,6 +18,7 @@ class OffscreenFrames {
   explicit OffscreenFrames(const FrameSettings& settings);
   render::Image render(const render::DrawList& list, const FrameView& view,
                        const std::function<void()>& panels = {});
+  std::string rendererDescription() const { return renderer_->rendererDescription(); }
 
  private:
   std::unique_ptr<render::OffscreenRenderer> renderer_;

@@ -203,6 +203,9 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
                                                       : impulseMagnitude(*constraints[i]);
       if (std::isfinite(values[i])) largest = std::max(largest, values[i]);
     }
+    // Errors at round-off level should look like no error: the scale starts at 0.1 mm
+    // (or 1e-4 rad), and at 1e-9 N s for impulses.
+    largest = std::max(largest, options.colourBy == ColourBy::Error ? 1e-4 : 1e-9);
     list.legend.visible = !constraints.empty();
     list.legend.title = options.colourBy == ColourBy::Error ? "|C|" : "|lambda|";
     list.legend.minimum = 0.0f;
@@ -218,8 +221,11 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   if (options.bodyLabels) {
     for (const Body<D>& body : world.bodies()) {
       if (list.labels.size() >= maxLabels) break;
+      // Just above the body: its upward reach (a box's half height, a ball's radius).
       Vec3 anchor = toVec3(body.position);
-      anchor.y() += bodyRadius(body);
+      anchor.y() += body.shape.type == ShapeType::Box ? float(body.shape.halfExtents.y())
+                    : body.shape.type == ShapeType::Point ? scale.point : bodyRadius(body);
+      if constexpr (D == 2) anchor.z() = scale.frontZ;
       list.labels.push_back({anchor, body.name, labelColour});
     }
   }

@@ -23,14 +23,12 @@ void addSnapshotCommand(CLI::App& app, SnapshotOptions& o) {
   addFrameOptions(*command, o.frame);
 }
 
-int snapshotCommand(const SnapshotOptions& o) {
-  OutputFile out(o.out, "snapshot");
+Snapshot takeSnapshot(const SnapshotOptions& o) {
   Scene scene = loadSceneWithOptions(o.scene, o.simulation);
   const FrameSettings settings = frameSettings(o.frame, scene.info.name, 1280, 720);
   SimulationOptions duration;
   duration.steps = o.step;
-  duration.time = o.time.value_or(0.0);
-  if (o.step) duration.time.reset();
+  if (!o.step) duration.time = o.time.value_or(0.0);
   return std::visit(
       [&](auto& world) {
         const long steps = stepsToRun(duration, scene.info, world.settings().dt);
@@ -41,13 +39,25 @@ int snapshotCommand(const SnapshotOptions& o) {
         const long framing = framingSteps(o.simulation, scene.info, world.settings().dt, steps);
         const FrameView view = frameView(scene.info.camera, boundsOverRun(o.scene, o.simulation, framing, 1, settings.draw),
                                          list.dimension, settings.width, settings.height);
-        out.stream() << render::encodePng(frames.render(list, view));
-        out.commit();
-        std::cout << scene.info.name << ": frame at t = " << formatNumber(world.time()) << " s (step "
-                  << world.stepCount() << ") written to " << out.path() << '\n';
-        return int(exitOk);
+        Snapshot snapshot;
+        snapshot.image = frames.render(list, view);
+        snapshot.sceneName = scene.info.name;
+        snapshot.time = world.time();
+        snapshot.step = world.stepCount();
+        snapshot.renderer = frames.rendererDescription();
+        return snapshot;
       },
       scene.world);
+}
+
+int snapshotCommand(const SnapshotOptions& o) {
+  OutputFile out(o.out, "snapshot");
+  const Snapshot snapshot = takeSnapshot(o);
+  out.stream() << render::encodePng(snapshot.image);
+  out.commit();
+  std::cout << snapshot.sceneName << ": frame at t = " << formatNumber(snapshot.time) << " s (step " << snapshot.step
+            << ") written to " << out.path() << '\n';
+  return exitOk;
 }
 
 }  // namespace tether::sandbox

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sandbox/FrameOptions.h"
+#include "sandbox/render/Image.h"
 #include "sandbox/SimulationOptions.h"
 
 namespace tether::sandbox {
@@ -18,6 +19,17 @@ struct SnapshotOptions {
   SimulationOptions simulation;
   FrameOptions frame;
 };
+
+struct Snapshot {
+  render::Image image;
+  std::string sceneName;
+  double time = 0.0;
+  long step = 0;
+  std::string renderer;  // the OpenGL renderer and version that drew it
+};
+
+// Simulates to the moment and renders it. Throws CommandError.
+Snapshot takeSnapshot(const SnapshotOptions& options);
 
 void addSnapshotCommand(CLI::App& app, SnapshotOptions& options);
 int snapshotCommand(const SnapshotOptions& options);

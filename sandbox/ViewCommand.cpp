@@ -80,10 +80,12 @@ class ViewSession {
           std::visit([&](auto& world) { return buildDrawList(world, controls_.draw); }, scene_->world);
       target_->bindForScene();
       renderer_.draw(list, view_.grid, view_.camera, width, height);
+      // Text and panels go on the frame target as off-screen, then the finished frame is
+      // copied to the window: the window shows exactly what `snapshot` writes.
       target_->resolveAndBindForOverlay();
-      target_->copyToWindow();
       render::drawTextLayer(ImGui::GetBackgroundDrawList(), list, view_.camera, width, height);
       window_.drawUi();
+      target_->copyToWindow();
       ++frames;
       if (options_.exitAfter > 0 && frames >= options_.exitAfter) {
         if (!options_.screenshot.empty()) saveScreenshot(width, height);

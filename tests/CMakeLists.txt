@@ -43,6 +43,17 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtes
 add_dependencies(cli_tests sandbox)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
+# Rendering: golden images, blank frames, the window path against the off-screen path.
+add_executable(render_tests render/RenderTest.cpp)
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(render_tests PRIVATE
+  TETHER_ASSET_DIR="${TETHER_ASSET_DIR}"
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SANDBOX_EXECUTABLE="$<TARGET_FILE:sandbox>")
+target_link_libraries(render_tests PRIVATE tether_sandbox GTest::gtest_main tether_warnings)
+add_dependencies(render_tests sandbox)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 if(TETHER_SANITIZER_SUITE AND NOT TETHER_SANITIZE)
   add_test(NAME sanitizers_asan_ubsan

@@ -83,7 +83,7 @@ Camera frameBounds(const Eigen::AlignedBox3f& bounds, int dimension, float aspec
   if (dimension == 2) {
     camera.orthographic = true;
     camera.target.z() = 0.0f;
-    camera.orthoHeight = 1.2f * std::max(size.y(), size.x() / aspect);
+    camera.orthoHeight = 1.15f * std::max(size.y(), size.x() / aspect);
     camera.distance = std::max(100.0f, 4.0f * size.norm());
     return camera;
   }
@@ -91,7 +91,7 @@ Camera frameBounds(const Eigen::AlignedBox3f& bounds, int dimension, float aspec
   const float radius = 0.5f * size.norm();
   const float halfFov = 0.5f * camera.fovYDegrees * degrees;
   const float narrowHalfFov = aspect < 1.0f ? std::atan(std::tan(halfFov) * aspect) : halfFov;
-  camera.distance = 0.95f * radius / std::sin(narrowHalfFov);
+  camera.distance = 0.85f * radius / std::sin(narrowHalfFov);
   return camera;
 }
 

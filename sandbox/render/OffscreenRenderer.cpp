@@ -1,5 +1,6 @@
 #include "sandbox/render/OffscreenRenderer.h"
 
+#include <glad/gl.h>
 #include <imgui.h>
 
 #include "sandbox/render/FrameTarget.h"
@@ -25,6 +26,14 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 int OffscreenRenderer::width() const { return target_->width(); }
 int OffscreenRenderer::height() const { return target_->height(); }
+
+std::string OffscreenRenderer::rendererDescription() const {
+  auto text = [](GLenum name) {
+    const GLubyte* value = glGetString(name);
+    return value ? std::string(reinterpret_cast<const char*>(value)) : std::string("?");
+  };
+  return text(GL_RENDERER) + ", " + text(GL_VERSION);
+}
 
 Image OffscreenRenderer::render(const DrawList& list, const Grid& grid, const Camera& camera,
                                 const std::function<void()>& panels) {

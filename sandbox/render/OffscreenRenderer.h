@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "sandbox/render/Camera.h"
 #include "sandbox/render/DrawList.h"
@@ -25,6 +26,8 @@ class OffscreenRenderer {
 
   int width() const;
   int height() const;
+  // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
+  std::string rendererDescription() const;
 
   // panels, when given, adds ImGui windows to the frame before it is drawn.
   Image render(const DrawList& list, const Grid& grid, const Camera& camera,

@@ -34,7 +34,7 @@ class Window {
   // Polls events and starts the ImGui frame; returns this frame's input.
   WindowInput beginFrame();
   void framebufferSize(int& width, int& height) const;
-  void drawUi();   // this frame's ImGui into the window's back buffer
+  void drawUi();   // this frame's ImGui into the bound framebuffer
   void present();  // swap buffers
 
  private:

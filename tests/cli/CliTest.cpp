@@ -46,8 +46,9 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& arguments) {
-    const std::string command = std::string(SANDBOX_EXECUTABLE) + " " + arguments + " >" +
+  // environment: a prefix such as "env -u DISPLAY" for the command.
+  Result run(const std::string& arguments, const std::string& environment = "") {
+    const std::string command = environment + " " + std::string(SANDBOX_EXECUTABLE) + " " + arguments + " >" +
                                 (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
     const int raw = std::system(command.c_str());
     Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readAll(dir_ / "stdout.txt"),
@@ -242,6 +243,73 @@ TEST_F(Cli, CommandsStillToComeSaySoAndFail) {
   expectOneLineError(run("bench --quick"), 1, "not yet available");
   expectOneLineError(run("run pendulum --trace " + (dir_ / "t.csv").string()), 1, "not yet available");
   EXPECT_TRUE(filesInDir().empty());
+}
+
+// Rendering from the command line: what is written, and the message for what cannot be.
+bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+const std::string pngSignature("\x89PNG\r\n\x1a\n", 8);
+
+TEST_F(Cli, SnapshotWritesAPng) {
+  const fs::path out = dir_ / "bridge.png";
+  const Result r = run("snapshot seed_rope_bridge --step 30 --size 320x180 --overlay --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(startsWith(readAll(out), pngSignature));
+  EXPECT_NE(r.out.find("step 30"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, SnapshotBadInputWritesNothing) {
+  expectOneLineError(run("snapshot pendulum --size 12x12 --out " + (dir_ / "a.png").string()), 1, "--size");
+  expectOneLineError(run("snapshot pendulum --size 640 --out " + (dir_ / "a.png").string()), 1, "WIDTHxHEIGHT");
+  expectOneLineError(run("snapshot pendulum --colour-by mass --out " + (dir_ / "a.png").string()), 1, "--colour-by");
+  expectOneLineError(run("snapshot pendulum --labels some --out " + (dir_ / "a.png").string()), 1, "--labels");
+  expectOneLineError(run("snapshot pendulum --out /no/such/dir/a.png"), 1, "/no/such/dir/a.png");
+  expectOneLineError(run("snapshot no_such_scene --out " + (dir_ / "a.png").string()), 1, "no_such_scene");
+  expectOneLineError(run("snapshot pendulum --time -1 --out " + (dir_ / "a.png").string()), 1, "--time");
+  EXPECT_TRUE(filesInDir().empty());
+}
+
+TEST_F(Cli, FramesEveryNthStep) {
+  const fs::path frames = dir_ / "frames";
+  const Result r = run("run pendulum --steps 20 --every 10 --size 160x90 --frames " + frames.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"frame_000000.png", "frame_000001.png", "frame_000002.png"}) {
+    EXPECT_TRUE(startsWith(readAll(frames / name), pngSignature)) << name;
+  }
+  EXPECT_FALSE(fs::exists(frames / "frame_000003.png"));
+  expectOneLineError(run("run pendulum --steps 2 --every 0 --frames " + frames.string()), 1, "--every");
+  expectOneLineError(run("run pendulum --steps 2 --frames /proc/tether_frames"), 1, "/proc/tether_frames");
+}
+
+TEST_F(Cli, VideoNeedsFfmpegAndSaysSo) {
+  const fs::path video = dir_ / "swing.mp4";
+  // An empty PATH hides ffmpeg (the sandbox itself is run by its full path).
+  expectOneLineError(run("run pendulum --steps 2 --video " + video.string(), "env PATH=" + dir_.string()), 1,
+                     "needs ffmpeg, which is not installed");
+  expectOneLineError(run("run pendulum --steps 2 --video " + (dir_ / "swing.avi").string()), 1, ".mp4 or .gif");
+  EXPECT_TRUE(filesInDir().empty());
+}
+
+TEST_F(Cli, VideoThroughFfmpeg) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path gif = dir_ / "swing.gif", mp4 = dir_ / "swing.mp4";
+  Result r = run("run pendulum --steps 12 --every 2 --size 160x90 --video " + gif.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(startsWith(readAll(gif), "GIF89a"));
+  r = run("run pendulum --steps 12 --size 161x91 --video " + mp4.string());  // odd sides are padded
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(readAll(mp4).find("ftyp"), std::string::npos);
+  EXPECT_EQ(filesInDir().size(), 2u);  // no temporary files left behind
+}
+
+TEST_F(Cli, ViewWithoutDisplaySaysSoAndPointsToSnapshot) {
+  const Result r = run("view pendulum", "env -u DISPLAY -u WAYLAND_DISPLAY");
+  expectOneLineError(r, 1, "no display");
+  EXPECT_NE(r.err.find("sandbox snapshot"), std::string::npos);
+  EXPECT_NE(r.err.find("--frames"), std::string::npos);
+  // Bad input is reported as such even without a display.
+  expectOneLineError(run("view no_such_scene", "env -u DISPLAY"), 1, "no_such_scene");
+  expectOneLineError(run("view pendulum --screenshot " + (dir_ / "s.png").string(), "env -u DISPLAY"), 1,
+                     "--exit-after");
 }
 
 }  // namespace

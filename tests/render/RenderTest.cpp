@@ -1,0 +1,144 @@
+// Rendering: golden images of a 2D and a 3D scene (every primitive, text, legend),
+// frames that are never blank, and the window path equal to the off-screen path.
+//
+// Golden images (assets/golden/*.png) were made by this renderer and looked at; the
+// renderer that made them is recorded in assets/golden/renderer.txt. On that renderer
+// a frame must match its golden image exactly; on another (a different Mesa) it must
+// match within a tolerance, so that a new llvmpipe does not fail the suite for a
+// different rounding of edges. To remake them after a deliberate change in the
+// pictures: TETHER_UPDATE_GOLDEN=1 build/tests/render_tests, then look at every file.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sandbox/SnapshotCommand.h"
+#include "sandbox/render/Image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace tether;
+using namespace tether::sandbox;
+
+const fs::path goldenDir = fs::path(TETHER_ASSET_DIR) / "golden";
+const fs::path sceneDir = fs::path(TEST_DATA_DIR) / "render";
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+void writeFile(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+Snapshot renderScene(const std::string& file, long step) {
+  SnapshotOptions options;
+  options.scene = (sceneDir / file).string();
+  options.step = step;
+  options.frame.size = "640x360";
+  options.frame.overlay = true;
+  options.frame.labels = "all";
+  return takeSnapshot(options);
+}
+
+// The frame against its golden image: exact on the renderer that made the golden
+// images, within a tolerance on any other.
+void expectMatchesGolden(const Snapshot& frame, const std::string& name) {
+  ASSERT_FALSE(render::describeContent(frame.image).looksEmpty()) << name << ": the frame is blank";
+  const fs::path goldenPath = goldenDir / (name + ".png");
+  if (std::getenv("TETHER_UPDATE_GOLDEN")) {
+    fs::create_directories(goldenDir);
+    writeFile(goldenPath, render::encodePng(frame.image));
+    writeFile(goldenDir / "renderer.txt", frame.renderer + "\n");
+    GTEST_SKIP() << "golden image written: " << goldenPath << " (look at it)";
+  }
+  ASSERT_TRUE(fs::exists(goldenPath)) << goldenPath << " is missing (TETHER_UPDATE_GOLDEN=1 makes it)";
+  const render::Image golden = render::decodePng(readFile(goldenPath), goldenPath.string());
+  const render::ImageDifference d = render::compareImages(frame.image, golden);
+  std::string goldenRenderer = readFile(goldenDir / "renderer.txt");
+  while (!goldenRenderer.empty() && goldenRenderer.back() == '\n') goldenRenderer.pop_back();
+  const fs::path actualPath = fs::temp_directory_path() / ("tether_" + name + "_actual.png");
+  ASSERT_TRUE(d.sameSize);
+  if (frame.renderer == goldenRenderer) {
+    if (!d.identical()) writeFile(actualPath, render::encodePng(frame.image));
+    EXPECT_TRUE(d.identical()) << name << ": differs from its golden image on the renderer that made it (max "
+                               << d.maxChannelDifference << ", " << 100 * d.fractionOfPixelsOff
+                               << " % of pixels off); this frame: " << actualPath;
+  } else {
+    if (d.fractionOfPixelsOff > 0.01) writeFile(actualPath, render::encodePng(frame.image));
+    EXPECT_LT(d.fractionOfPixelsOff, 0.01) << name << " on " << frame.renderer << ": see " << actualPath;
+    EXPECT_LT(d.meanChannelDifference, 2.0) << name;
+  }
+}
+
+TEST(GoldenImage, Scene2D) { expectMatchesGolden(renderScene("primitives_2d.json", 20), "primitives_2d"); }
+
+TEST(GoldenImage, Scene3D) { expectMatchesGolden(renderScene("primitives_3d.json", 20), "primitives_3d"); }
+
+// The golden comparison is not blind: a changed scene fails it.
+TEST(GoldenImage, ADifferentMomentDoesNotMatch) {
+  const Snapshot later = renderScene("primitives_2d.json", 45);
+  const render::Image golden = render::decodePng(readFile(goldenDir / "primitives_2d.png"), "golden");
+  const render::ImageDifference d = render::compareImages(later.image, golden);
+  EXPECT_GT(d.fractionOfPixelsOff, 0.001);
+  EXPECT_FALSE(d.identical());
+}
+
+// The blank-frame check catches what a broken renderer produces.
+TEST(BlankFrame, OneColourAndNearlyOneColourFramesAreEmpty) {
+  render::Image frame;
+  frame.width = 64;
+  frame.height = 36;
+  frame.rgba.assign(size_t(64 * 36 * 4), 255);
+  EXPECT_TRUE(render::describeContent(frame).looksEmpty()) << "all white";
+  std::fill(frame.rgba.begin(), frame.rgba.end(), 0);
+  EXPECT_TRUE(render::describeContent(frame).looksEmpty()) << "all black";
+  frame.rgba[0] = frame.rgba[1] = 200;  // one stray pixel
+  EXPECT_TRUE(render::describeContent(frame).looksEmpty()) << "one stray pixel";
+  EXPECT_TRUE(render::describeContent(render::Image{}).looksEmpty()) << "no pixels";
+}
+
+TEST(BlankFrame, EveryBuiltInSceneDrawsSomething) {
+  for (const char* scene : {"seed_rope_bridge", "pendulum", "ninja_rope_swing", "hanging_chain", "ball_and_chain"}) {
+    SnapshotOptions options;
+    options.scene = scene;
+    options.frame.size = "160x90";
+    const Snapshot frame = takeSnapshot(options);
+    const render::ImageContent content = render::describeContent(frame.image);
+    EXPECT_FALSE(content.looksEmpty()) << scene << ": " << content.distinctColours << " colours";
+  }
+}
+
+// The same frame through a GLFW window under Xvfb and through OSMesa: one code path.
+TEST(WindowPath, RendersTheSameFrameAsOffscreen) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = fs::temp_directory_path() / ("tether_window_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* scene : {"primitives_2d.json", "primitives_3d.json"}) {
+    const fs::path shot = dir / "window.png";
+    const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(SANDBOX_EXECUTABLE) +
+                                " view " + (sceneDir / scene).string() +
+                                " --hide-ui --overlay --labels all --size 640x360 --exit-after 20 --screenshot " +
+                                shot.string() + " >/dev/null 2>" + (dir / "err.txt").string();
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(dir / "err.txt");
+    const render::Image window = render::decodePng(readFile(shot), shot.string());
+    const Snapshot offscreen = renderScene(scene, 20);
+    const render::ImageDifference d = render::compareImages(window, offscreen.image);
+    EXPECT_TRUE(d.identical()) << scene << ": window and off-screen differ (max " << d.maxChannelDifference << ", "
+                               << 100 * d.fractionOfPixelsOff << " % of pixels)";
+    EXPECT_FALSE(render::describeContent(window).looksEmpty());
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -72,6 +72,7 @@ add_library(tether_sandbox STATIC
   SimulationOptions.cpp
   SnapshotCommand.cpp
   StateWriter.cpp
+  TraceWriter.cpp
   VideoEncoder.cpp
   ViewCommand.cpp
   panels/ControlPanel.cpp

@@ -16,6 +16,7 @@
 #include "sandbox/OutputFile.h"
 #include "sandbox/SceneDrawing.h"
 #include "sandbox/StateWriter.h"
+#include "sandbox/TraceWriter.h"
 
 namespace tether::sandbox {
 
@@ -25,14 +26,21 @@ namespace {
 
 // Options that cannot work together or are not built yet, before anything is loaded.
 void checkOptions(const RunOptions& options) {
-  if (!options.trace.empty()) {
-    throw CommandError("--trace: the solver trace is not yet available");
+  if (options.trace.empty() && (!options.traceSteps.empty() || !options.traceConstraints.empty())) {
+    throw CommandError("--trace-steps and --trace-constraints need --trace FILE.csv");
   }
   if (options.every < 1) throw CommandError("--every: expected a whole number >= 1, got " + std::to_string(options.every));
   std::error_code ec;
-  if (!options.stateOut.empty() && !options.metrics.empty() &&
-      fs::weakly_canonical(options.stateOut, ec) == fs::weakly_canonical(options.metrics, ec)) {
-    throw CommandError("--state-out and --metrics name the same file '" + options.stateOut + "'");
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--state-out", &options.stateOut}, {"--metrics", &options.metrics}, {"--trace", &options.trace}};
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = i + 1; j < 3; ++j) {
+      if (!outputs[i].second->empty() && !outputs[j].second->empty() &&
+          fs::weakly_canonical(*outputs[i].second, ec) == fs::weakly_canonical(*outputs[j].second, ec)) {
+        throw CommandError(std::string(outputs[i].first) + " and " + outputs[j].first + " name the same file '" +
+                           *outputs[i].second + "'");
+      }
+    }
   }
 }
 
@@ -40,9 +48,27 @@ template <int D>
 int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) {
   const long steps = stepsToRun(options.simulation, info, world.settings().dt);
 
-  std::unique_ptr<OutputFile> state, metrics;
+  std::unique_ptr<OutputFile> state, metrics, trace;
   if (!options.stateOut.empty()) state = std::make_unique<OutputFile>(options.stateOut, "state");
   if (!options.metrics.empty()) metrics = std::make_unique<OutputFile>(options.metrics, "metrics");
+  std::unique_ptr<TraceWriter<D>> traceWriter;
+  if (!options.trace.empty()) {
+    TraceFilter filter = options.traceSteps.empty() ? TraceFilter{} : parseTraceSteps(options.traceSteps);
+    if (!options.traceConstraints.empty()) filter.constraints = parseNameList(options.traceConstraints);
+    trace = std::make_unique<OutputFile>(options.trace, "trace");
+    traceWriter = std::make_unique<TraceWriter<D>>(trace->stream(), world, filter);
+    // A guard against gigabytes by accident: about 100 bytes a line.
+    const auto& s = world.settings();
+    const long tracedSteps = (filter.lastStep == -1 ? steps : std::min(steps, filter.lastStep)) - filter.firstStep + 1;
+    const double lines = double(std::max(tracedSteps, 0L)) * s.solver.substeps * s.solver.iterations *
+                         double(traceWriter->rowsPerIteration());
+    if (lines > 2e7) {
+      throw CommandError("--trace: this run would write " + formatNumber(std::round(lines)) +
+                         " lines (about " + formatNumber(std::round(lines * 1e-7) / 100.0) +
+                         " GB); narrow it with --trace-steps A:B or --trace-constraints NAMES");
+    }
+    world.setTraceSink(traceWriter.get());
+  }
 
   std::unique_ptr<FrameRecorder> recorder;
   FrameSettings frameLook;
@@ -78,6 +104,10 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) 
     state->commit();
   }
   if (metrics) metrics->commit();
+  if (trace) {
+    world.setTraceSink(nullptr);
+    trace->commit();
+  }
 
   const ConstraintErrorSummary errors = constraintErrors(world);
   const auto& s = world.settings();
@@ -91,6 +121,7 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) 
             << (recorder ? " (with frames)" : "") << "\n";
   if (state) std::cout << "  state written to " << state->path() << '\n';
   if (metrics) std::cout << "  metrics written to " << metrics->path() << '\n';
+  if (trace) std::cout << "  trace of " << traceWriter->lines() << " lines written to " << trace->path() << '\n';
   if (recorder) recorder->finish();
   return exitOk;
 }
@@ -103,7 +134,9 @@ void addRunCommand(CLI::App& app, RunOptions& run) {
   addSimulationOptions(*command, run.simulation, true);
   command->add_option("--state-out", run.stateOut, "Write the final state (JSON)");
   command->add_option("--metrics", run.metrics, "Write per-step metrics (CSV)");
-  command->add_option("--trace", run.trace, "Write the solver trace (CSV; not yet available)");
+  command->add_option("--trace", run.trace, "Write the solver trace: a CSV line per row per iteration");
+  command->add_option("--trace-steps", run.traceSteps, "With --trace: only steps A:B (from 1)");
+  command->add_option("--trace-constraints", run.traceConstraints, "With --trace: only these constraints (a,b,c)");
   command->add_option("--frames", run.frames, "Write PNG frames into this folder");
   command->add_option("--every", run.every, "With --frames/--video: a frame every N steps (default 1)");
   command->add_option("--video", run.video, "Write a video, .mp4 or .gif (needs ffmpeg)");

@@ -13,7 +13,9 @@ struct RunOptions {
   SimulationOptions simulation;
   std::string stateOut;
   std::string metrics;
-  std::string trace;   // not yet available
+  std::string trace;   // solver trace CSV
+  std::string traceSteps;        // "A:B"
+  std::string traceConstraints;  // "rod1,rod2"
   std::string frames;  // folder for PNG frames
   long every = 1;      // a frame every N steps
   std::string video;   // .mp4 or .gif, through ffmpeg

@@ -24,6 +24,7 @@ tether_test_suite(physics_tests
   physics/BaumgarteTest.cpp
   physics/ReferenceLoopTest.cpp
   physics/HardCasesTest.cpp
+  physics/TraceTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

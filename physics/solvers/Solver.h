@@ -14,6 +14,7 @@
 #include "physics/constraints/Row.h"
 #include "physics/solvers/Baumgarte.h"
 #include "physics/solvers/SolverSettings.h"
+#include "physics/solvers/TraceSink.h"
 
 namespace tether {
 
@@ -23,6 +24,8 @@ struct SolverContext {
   std::span<Body<D>> bodies;
   const SolverSettings& settings;
   double h;  // substep length, seconds
+  TraceSink* trace = nullptr;  // when set, iterate() reports every row to it
+  TracePoint where{};          // the step, substep and iteration being solved
 };
 
 template <int D>

@@ -109,6 +109,10 @@ void World<D>::advancePhase() {
     }
     case StepPhase::SolveIteration: {
       auto context = solverContext(substepLength());
+      if (traceSink_) {
+        context.trace = traceSink_;
+        context.where = TracePoint{stepCount_ + 1, substep_, iterationsDone_ + 1, "velocity"};
+      }
       solver_->iterate(context);
       if (++iterationsDone_ >= settings_.solver.iterations) phase_ = StepPhase::IntegratePositions;
       break;

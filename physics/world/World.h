@@ -67,6 +67,9 @@ class World {
 
   // The rows of the current substep (valid after BuildRows).
   std::span<const Row<D>> rows() const { return rows_; }
+  // Reports every row of every solver iteration to sink (nullptr: none, the default).
+  // The world does not own the sink.
+  void setTraceSink(TraceSink* sink) { traceSink_ = sink; }
   // Index of a constraint's first row in rows().
   int rowOffset(int constraintIndex) const { return rowOffsets_[constraintIndex]; }
   const Solver<D>& solver() const { return *solver_; }
@@ -90,6 +93,7 @@ class World {
   std::unordered_map<std::string, int> bodyIndexByName_;  // first body of each name
   std::vector<std::unique_ptr<Constraint<D>>> constraints_;
   std::vector<int> rowOffsets_;
+  TraceSink* traceSink_ = nullptr;
   std::vector<Row<D>> rows_;
   bool rowsLaidOut_ = true;
 

@@ -241,7 +241,6 @@ TEST_F(Cli, BadOptionValues) {
 
 TEST_F(Cli, CommandsStillToComeSaySoAndFail) {
   expectOneLineError(run("bench --quick"), 1, "not yet available");
-  expectOneLineError(run("run pendulum --trace " + (dir_ / "t.csv").string()), 1, "not yet available");
   EXPECT_TRUE(filesInDir().empty());
 }
 
@@ -310,6 +309,35 @@ TEST_F(Cli, ViewWithoutDisplaySaysSoAndPointsToSnapshot) {
   expectOneLineError(run("view no_such_scene", "env -u DISPLAY"), 1, "no_such_scene");
   expectOneLineError(run("view pendulum --screenshot " + (dir_ / "s.png").string(), "env -u DISPLAY"), 1,
                      "--exit-after");
+}
+
+// The trace: one line per row per iteration, the INTERFACE.md columns first.
+TEST_F(Cli, TraceHasALinePerRowPerIteration) {
+  const fs::path trace = dir_ / "trace.csv";
+  // seed_rope_bridge: 11 one-row rods; 3 steps x 2 substeps x 4 iterations x 11 rows.
+  Result r = run("run seed_rope_bridge --steps 3 --substeps 2 --iterations 4 --trace " + trace.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = readAll(trace);
+  EXPECT_EQ(lineCount(text), 1 + 3 * 2 * 4 * 11);
+  EXPECT_TRUE(startsWith(text, "step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,"
+                               "lambda,lower,upper,clamped,jv_after,"));
+  EXPECT_NE(text.find("\n1,0,1,rod1,0,"), std::string::npos);
+  EXPECT_NE(text.find("\n3,1,4,rod11,0,"), std::string::npos);
+
+  r = run("run seed_rope_bridge --steps 10 --trace-steps 4:5 --trace-constraints rod2,rod7 --trace " + trace.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lineCount(readAll(trace)), 1 + 2 * 10 * 2);
+}
+
+TEST_F(Cli, TraceFiltersAreChecked) {
+  const std::string trace = " --trace " + (dir_ / "t.csv").string();
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps 5:2" + trace), 1, "--trace-steps");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps x" + trace), 1, "--trace-steps");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-constraints rod1,nope" + trace), 1, "'nope'");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps 1:2"), 1, "need --trace");
+  // 10,000 steps of a long chain unfiltered would be gigabytes: refused, with the way out.
+  expectOneLineError(run("run heavy_rope --steps 100000" + trace), 1, "--trace-steps A:B");
+  EXPECT_TRUE(filesInDir().empty());
 }
 
 }  // namespace

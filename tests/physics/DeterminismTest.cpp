@@ -63,5 +63,31 @@ TEST(Determinism, PhaseByPhaseEqualsStep) {
   EXPECT_EQ(a.stepCount(), b.stepCount());
 }
 
+
+// A sink that only counts: attaching it must not change a single bit of the motion.
+class CountingSink final : public TraceSink {
+ public:
+  void record(const TracePoint&, const RowIterationRecord&) override { ++records; }
+  long records = 0;
+};
+
+TEST(Determinism, TracingChangesNothing) {
+  for (const char* id : {"hanging_chain", "ninja_rope_swing"}) {
+    Scene plain = testing::loadBuiltinScene(id);
+    Scene traced = testing::loadBuiltinScene(id);
+    World<2>& a = std::get<World<2>>(plain.world);
+    World<2>& b = std::get<World<2>>(traced.world);
+    CountingSink sink;
+    b.setTraceSink(&sink);
+    for (int i = 0; i < 120; ++i) {
+      a.step();
+      b.step();
+    }
+    EXPECT_TRUE(bitIdentical(a, b)) << id;
+    const auto& s = b.settings().solver;
+    EXPECT_EQ(sink.records, 120L * s.substeps * s.iterations * long(b.rows().size())) << id;
+  }
+}
+
 }  // namespace
 }  // namespace tether

@@ -1,0 +1,48 @@
+#pragma once
+// The solver trace: what one row did in one iteration, in the tutorial's symbols, for
+// a caller that wants to watch the solver converge (the CSV trace, the solver panel).
+//
+//   C              position error of the row
+//   jvBefore       J v as the row saw it (Gauss-Seidel: after the rows before it)
+//   bias           b (Baumgarte: -beta C / h)
+//   effectiveMass  1 / (J M^-1 J^T)
+//   deltaLambda    the impulse this iteration added, after clamping
+//   lambda         the accumulated impulse after it; lower <= lambda <= upper
+//   clamped        whether the clamp changed the unclamped lambda
+//   jvAfter        J v right after the row's update (0 - b for a row that converged)
+//
+// A solver reports rows only when a sink is attached (SolverContext::trace); without one
+// it runs its plain loop, so the trace costs nothing when nobody reads it.
+
+namespace tether {
+
+struct RowIterationRecord {
+  int row = 0;  // index into World::rows()
+  double C = 0.0;
+  double jvBefore = 0.0;
+  double bias = 0.0;
+  double effectiveMass = 0.0;
+  double deltaLambda = 0.0;
+  double lambda = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+  bool clamped = false;
+  double jvAfter = 0.0;
+};
+
+// Where in the step a record was made. step counts from 1 (the step being taken),
+// substep from 0, iteration from 1 within each substep.
+struct TracePoint {
+  long step = 0;
+  int substep = 0;
+  int iteration = 0;
+  const char* phase = "velocity";  // the velocity iterations of the solve
+};
+
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void record(const TracePoint& where, const RowIterationRecord& row) = 0;
+};
+
+}  // namespace tether

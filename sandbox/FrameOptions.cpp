@@ -10,7 +10,7 @@ namespace tether::sandbox {
 
 namespace {
 
-constexpr int maxFrameSide = 8192;
+constexpr int maxFrameSide = 4096;  // 4x multisampled, a 4096x4096 frame takes 512 MB
 
 // "1280x720" -> 1280, 720; false unless both are whole numbers from 16 to maxFrameSide.
 bool parseSize(const std::string& text, int& width, int& height) {

@@ -62,13 +62,15 @@ if(TETHER_SANITIZER_SUITE AND NOT TETHER_SANITIZE)
       -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
       -DBINARY_DIR=${CMAKE_BINARY_DIR}/sanitize
       -DWERROR=${TETHER_WERROR}
+      -DSUPPRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt
       -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSanitizerSuite.cmake)
   set_tests_properties(sanitizers_asan_ubsan PROPERTIES TIMEOUT 1500)
 endif()
 
-# Micro-benchmarks (built, not run by ctest).
+# Micro-benchmarks (built, not run by ctest; the sanitizer suite leaves them out).
+option(TETHER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND TETHER_BUILD_BENCHMARKS)
   add_executable(step_bench bench/StepBench.cpp)
   target_include_directories(step_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(step_bench PRIVATE tether_physics benchmark::benchmark tether_warnings)

@@ -2,6 +2,7 @@
 # Any sanitizer report fails the run (-fno-sanitize-recover=all, halt_on_error).
 set(ENV{ASAN_OPTIONS} "detect_leaks=1:halt_on_error=1:abort_on_error=1")
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
+set(ENV{LSAN_OPTIONS} "suppressions=${SUPPRESSIONS}:print_suppressions=0")
 
 function(run_step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE result)
@@ -11,7 +12,7 @@ function(run_step)
 endfunction()
 
 run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}
-  -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DTETHER_SANITIZE=ON -DTETHER_SANITIZER_SUITE=OFF
+  -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DTETHER_SANITIZE=ON -DTETHER_SANITIZER_SUITE=OFF -DTETHER_BUILD_BENCHMARKS=OFF
   -DTETHER_WERROR=${WERROR})
 run_step(${CMAKE_COMMAND} --build ${BINARY_DIR} -j 2)
 run_step(${CMAKE_CTEST_COMMAND} --test-dir ${BINARY_DIR} --output-on-failure -j 2)

@@ -125,7 +125,11 @@ TEST(WindowPath, RendersTheSameFrameAsOffscreen) {
   fs::create_directories(dir);
   for (const char* scene : {"primitives_2d.json", "primitives_3d.json"}) {
     const fs::path shot = dir / "window.png";
-    const std::string command = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(SANDBOX_EXECUTABLE) +
+    // Under the sanitizer suite the window's X11/GLX libraries leave allocations that
+    // LeakSanitizer cannot attribute (no frame pointers in them), so the window process
+    // runs without leak checking; the off-screen path in this process keeps it.
+    const std::string command = "ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0\" xvfb-run -a -s '-screen 0 1024x768x24' " +
+                                std::string(SANDBOX_EXECUTABLE) +
                                 " view " + (sceneDir / scene).string() +
                                 " --hide-ui --overlay --labels all --size 640x360 --exit-after 20 --screenshot " +
                                 shot.string() + " >/dev/null 2>" + (dir / "err.txt").string();

@@ -71,11 +71,13 @@ add_library(tether_sandbox STATIC
   SceneDrawing.cpp
   SimulationOptions.cpp
   SnapshotCommand.cpp
+  SolverLab.cpp
   StateWriter.cpp
   TraceWriter.cpp
   VideoEncoder.cpp
   ViewCommand.cpp
   panels/ControlPanel.cpp
+  panels/SolverPanel.cpp
   window/Window.cpp
 )
 target_compile_definitions(tether_sandbox PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")

@@ -28,7 +28,11 @@ bool parseSize(const std::string& text, int& width, int& height) {
 
 void addFrameOptions(CLI::App& command, FrameOptions& o, bool withSize) {
   if (withSize) command.add_option("--size", o.size, "Frame size WxH (default 1280x720)");
-  command.add_flag("--overlay", o.overlay, "Overlay scene name, time, solver settings and max |C|");
+  command.add_option("--overlay", o.overlay, "Overlay scene name, time, solver settings and max |C|; "
+                     "`--overlay solver` adds the solver panel")
+      ->expected(0, 1)
+      ->default_str("text");
+  command.add_option("--highlight", o.highlight, "Highlight this constraint and draw its force");
   command.add_option("--colour-by,--color-by", o.colourBy, "Colour constraints by: type, error or lambda");
   command.add_option("--labels", o.labels, "Draw names and values: none, bodies, constraints or all");
 }
@@ -49,7 +53,12 @@ FrameSettings frameSettings(const FrameOptions& o, const std::string& sceneName,
   if (o.labels != "none" && o.labels != "bodies" && o.labels != "constraints" && o.labels != "all") {
     throw CommandError("--labels: expected none, bodies, constraints or all, got '" + o.labels + "'");
   }
-  s.draw.overlay = o.overlay;
+  if (!o.overlay.empty() && o.overlay != "text" && o.overlay != "solver") {
+    throw CommandError("--overlay: expected nothing, 'text' or 'solver', got '" + o.overlay +
+                       "' (a scene name goes before the options)");
+  }
+  s.draw.overlay = !o.overlay.empty();
+  s.solverPanel = o.overlay == "solver";
   s.draw.sceneName = sceneName;
   return s;
 }

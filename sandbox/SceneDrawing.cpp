@@ -23,6 +23,8 @@ const Colour ropeColour{0.72f, 0.60f, 0.42f};
 const Colour pivotColour{0.80f, 0.18f, 0.20f};
 const Colour anchorColour{0.20f, 0.22f, 0.26f};
 const Colour labelColour{0.08f, 0.10f, 0.14f};
+const Colour highlightColour{0.93f, 0.10f, 0.75f};
+const Colour forceColour{0.85f, 0.08f, 0.10f};
 
 Vec3 toVec3(const Eigen::Vector2d& v) { return Vec3(float(v.x()), float(v.y()), 0.0f); }
 Vec3 toVec3(const Eigen::Vector3d& v) { return v.cast<float>(); }
@@ -174,11 +176,49 @@ double impulseMagnitude(const Constraint<D>& constraint) {
   return std::sqrt(sum);
 }
 
+// The impulse the constraint's rows applied to body b in the substep last solved:
+// P = sum over rows of J_b,linear lambda (the rows' linear blocks are the directions).
+template <int D>
+Vec3 impulseOnBodyB(const World<D>& world, int constraintIndex) {
+  const auto& constraint = *world.constraints()[size_t(constraintIndex)];
+  Vec3 impulse = Vec3::Zero();
+  if (world.rows().empty()) return impulse;
+  for (int r = 0; r < constraint.rowCount(); ++r) {
+    const Row<D>& row = world.rows()[size_t(world.rowOffset(constraintIndex) + r)];
+    impulse += toVec3(typename Space<D>::Vec(row.linearB * row.lambda));
+  }
+  return impulse;
+}
+
+// The selected constraint's force on body b, F = P / h, as an arrow from its anchor
+// whose length is F relative to the largest constraint force in the scene.
+template <int D>
+void addForceArrow(render::DrawList& list, const World<D>& world, int selected, const Scale& scale) {
+  float largest = 0.0f;
+  for (size_t c = 0; c < world.constraints().size(); ++c) largest = std::max(largest, impulseOnBodyB(world, int(c)).norm());
+  const Vec3 impulse = impulseOnBodyB(world, selected);
+  if (largest <= 0.0f || impulse.norm() <= 0.0f) return;
+  const auto& constraint = *world.constraints()[size_t(selected)];
+  Vec3 from = toVec3(world.bodies()[size_t(constraint.bodyB())].worldPoint(constraint.anchorB()));
+  if constexpr (D == 2) from.z() = scale.frontZ + scale.rod;
+  const float diagonal = list.bounds.isEmpty() ? 1.0f : list.bounds.sizes().norm();
+  const Vec3 to = from + impulse.normalized() * (0.2f * diagonal * impulse.norm() / largest + 4.0f * scale.rod);
+  list.frontTubes.push_back({from, to, 1.2f * scale.rod, forceColour, false});
+  list.frontSpheres.push_back({to, 2.5f * scale.rod, forceColour});
+  const double force = double(impulse.norm()) / world.substepLength();
+  list.labels.push_back({to, "F = " + shortNumber(force) + " N", forceColour});
+}
+
 template <int D>
 std::vector<std::string> overlayLines(const World<D>& world, const DrawOptions& options) {
   const auto& s = world.settings();
   char time[96];
-  std::snprintf(time, sizeof time, "t = %.3f s   step %ld", world.time(), long(world.stepCount()));
+  if (world.atStepStart()) {
+    std::snprintf(time, sizeof time, "t = %.3f s   step %ld", world.time(), long(world.stepCount()));
+  } else {
+    std::snprintf(time, sizeof time, "t = %.3f s   inside step %ld: substep %d, iteration %d", world.time(),
+                  long(world.stepCount() + 1), world.substep() + 1, world.iterationsDone());
+  }
   std::string solver = s.solver.type + ", " + std::to_string(s.solver.iterations) + " iterations, " +
                        std::to_string(s.solver.substeps) + (s.solver.substeps == 1 ? " substep" : " substeps") +
                        ", beta " + shortNumber(s.solver.beta) + ", warm start " + (s.solver.warmStart ? "on" : "off");
@@ -213,7 +253,21 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   }
   for (size_t i = 0; i < constraints.size(); ++i) {
     const float t = largest > 0.0 ? float(values[i] / largest) : 0.0f;
-    addConstraint(list, world, *constraints[i], scale, render::colourMap(t), options.colourBy != ColourBy::Type);
+    const bool highlighted = int(i) == options.highlightConstraint;
+    Scale drawScale = scale;
+    if (highlighted) drawScale.rod *= 1.8f;
+    if (highlighted) {
+      render::DrawList front;
+      addConstraint(front, world, *constraints[i], drawScale, highlightColour, true);
+      list.frontTubes.insert(list.frontTubes.end(), front.tubes.begin(), front.tubes.end());
+      list.frontSpheres.insert(list.frontSpheres.end(), front.spheres.begin(), front.spheres.end());
+      list.bounds.extend(front.bounds);
+    } else {
+      addConstraint(list, world, *constraints[i], drawScale, render::colourMap(t), options.colourBy != ColourBy::Type);
+    }
+  }
+  if (options.highlightConstraint >= 0 && size_t(options.highlightConstraint) < constraints.size()) {
+    addForceArrow(list, world, options.highlightConstraint, scale);
   }
 
   // Labels, at most a readable number of them.

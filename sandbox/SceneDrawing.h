@@ -20,6 +20,7 @@ struct DrawOptions {
   bool constraintLabels = false;  // constraint names with C and lambda
   bool overlay = false;           // scene name, time, solver settings, max |C|
   std::string sceneName;          // for the overlay
+  int highlightConstraint = -1;   // drawn in magenta with its force on body b as an arrow
 };
 
 template <int D>

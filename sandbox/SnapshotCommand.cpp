@@ -10,6 +10,8 @@
 #include "sandbox/NumberFormat.h"
 #include "sandbox/OutputFile.h"
 #include "sandbox/OffscreenFrames.h"
+#include "sandbox/SolverLab.h"
+#include "sandbox/panels/SolverPanel.h"
 
 namespace tether::sandbox {
 
@@ -18,21 +20,38 @@ void addSnapshotCommand(CLI::App& app, SnapshotOptions& o) {
   command->add_option("scene", o.scene, "Scene file or built-in scene name")->required();
   command->add_option("--out", o.out, "PNG file to write")->required();
   auto* time = command->add_option("--time", o.time, "Simulate this many seconds first (default 0)");
-  command->add_option("--step", o.step, "Simulate this many steps first")->excludes(time);
+  auto* step = command->add_option("--step", o.step, "Simulate this many steps first")->excludes(time);
+  command->add_option("--iteration", o.iteration, "With --step N: stop inside step N after this solver iteration")
+      ->needs(step);
   addSimulationOptions(*command, o.simulation, false);
   addFrameOptions(*command, o.frame);
 }
 
 Snapshot takeSnapshot(const SnapshotOptions& o) {
   Scene scene = loadSceneWithOptions(o.scene, o.simulation);
-  const FrameSettings settings = frameSettings(o.frame, scene.info.name, 1280, 720);
+  FrameSettings settings = frameSettings(o.frame, scene.info.name, 1280, 720);
   SimulationOptions duration;
   duration.steps = o.step;
   if (!o.step) duration.time = o.time.value_or(0.0);
+  if (o.iteration && (*o.iteration < 1 || *o.step < 1)) {
+    throw CommandError("--iteration: expected --step N >= 1 and --iteration K >= 1 (iterations count from 1)");
+  }
   return std::visit(
       [&](auto& world) {
+        settings.draw.highlightConstraint = highlightedConstraint(o.frame, world);
+        SolverLab lab;
+        if (settings.solverPanel) lab.attach(world);
         const long steps = stepsToRun(duration, scene.info, world.settings().dt);
-        for (long i = 0; i < steps; ++i) stepChecked(world);
+        const long wholeSteps = o.iteration ? steps - 1 : steps;
+        for (long i = 0; i < wholeSteps; ++i) stepChecked(world);
+        if (o.iteration) {
+          const int iterations = world.settings().solver.iterations;
+          if (*o.iteration > iterations) {
+            throw CommandError("--iteration: the solver runs " + std::to_string(iterations) +
+                               " iterations per substep, got " + std::to_string(*o.iteration));
+          }
+          for (int k = 0; k < *o.iteration; ++k) world.advanceIteration();
+        }
         OffscreenFrames frames(settings);
         const render::DrawList list = buildDrawList(world, settings.draw);
         // Framed like the scene's video and its window: on the whole run.
@@ -40,10 +59,20 @@ Snapshot takeSnapshot(const SnapshotOptions& o) {
         const FrameView view = frameView(scene.info.camera, boundsOverRun(o.scene, o.simulation, framing, 1, settings.draw),
                                          list.dimension, settings.width, settings.height);
         Snapshot snapshot;
-        snapshot.image = frames.render(list, view);
+        if (settings.solverPanel) {
+          SolverPanelState panel;
+          panel.running = false;
+          panel.selectedConstraint = settings.draw.highlightConstraint;
+          const auto drawPanel = [&] { drawSolverPanel(world, lab, panel); };
+          frames.render(list, view, drawPanel);  // ImGui lays tables out in the frame before
+          snapshot.image = frames.render(list, view, drawPanel);
+        } else {
+          snapshot.image = frames.render(list, view);
+        }
         snapshot.sceneName = scene.info.name;
         snapshot.time = world.time();
         snapshot.step = world.stepCount();
+        snapshot.iteration = o.iteration.value_or(0);
         snapshot.renderer = frames.rendererDescription();
         return snapshot;
       },
@@ -55,8 +84,13 @@ int snapshotCommand(const SnapshotOptions& o) {
   const Snapshot snapshot = takeSnapshot(o);
   out.stream() << render::encodePng(snapshot.image);
   out.commit();
-  std::cout << snapshot.sceneName << ": frame at t = " << formatNumber(snapshot.time) << " s (step " << snapshot.step
-            << ") written to " << out.path() << '\n';
+  std::cout << snapshot.sceneName << ": frame at t = " << formatNumber(snapshot.time) << " s (";
+  if (snapshot.iteration > 0) {
+    std::cout << "inside step " << snapshot.step + 1 << ", after iteration " << snapshot.iteration;
+  } else {
+    std::cout << "step " << snapshot.step;
+  }
+  std::cout << ") written to " << out.path() << '\n';
   return exitOk;
 }
 

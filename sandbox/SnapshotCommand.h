@@ -1,6 +1,7 @@
 #pragma once
-// `sandbox snapshot SCENE --out F.png [--time T | --step N] [--size WxH] [--overlay]`:
-// simulate to a moment and render that frame off-screen.
+// `sandbox snapshot SCENE --out F.png [--time T | --step N [--iteration K]] [--size WxH]
+// [--overlay [solver]]`: simulate to a moment (between steps, or inside step N after its
+// K-th solver iteration) and render that frame off-screen, with the solver panel if asked.
 
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@ struct SnapshotOptions {
   std::string out;
   std::optional<double> time;
   std::optional<long> step;
+  std::optional<int> iteration;  // with --step N: stop after this iteration of step N
   SimulationOptions simulation;
   FrameOptions frame;
 };
@@ -24,7 +26,8 @@ struct Snapshot {
   render::Image image;
   std::string sceneName;
   double time = 0.0;
-  long step = 0;
+  long step = 0;       // whole steps done
+  int iteration = 0;   // > 0: stopped inside step `step + 1` after this iteration
   std::string renderer;  // the OpenGL renderer and version that drew it
 };
 

@@ -14,7 +14,9 @@
 #include "sandbox/FrameView.h"
 #include "sandbox/OutputFile.h"
 #include "sandbox/SceneCatalog.h"
+#include "sandbox/SolverLab.h"
 #include "sandbox/panels/ControlPanel.h"
+#include "sandbox/panels/SolverPanel.h"
 #include "sandbox/render/FrameTarget.h"
 #include "sandbox/render/RenderError.h"
 #include "sandbox/render/SceneRenderer.h"
@@ -74,7 +76,10 @@ class ViewSession {
       moveCamera(view_.camera, input, height);
       if (!options_.hideUi) {
         drawControlPanel(controls_, status(), sceneIds_, availableSolvers());
+        solverPanel_.running = controls_.playing;
+        std::visit([&](auto& world) { drawSolverPanel(world, lab_, solverPanel_); }, scene_->world);
       }
+      controls_.draw.highlightConstraint = solverPanel_.selectedConstraint;
 
       const render::DrawList list =
           std::visit([&](auto& world) { return buildDrawList(world, controls_.draw); }, scene_->world);
@@ -98,7 +103,13 @@ class ViewSession {
  private:
   void load(const SimulationOptions& simulation, bool reframe) {
     scene_ = std::make_unique<Scene>(loadSceneWithOptions(sceneId_, simulation));
-    std::visit([&](auto& world) { controls_.solver = world.settings().solver; }, scene_->world);
+    std::visit(
+        [&](auto& world) {
+          controls_.solver = world.settings().solver;
+          lab_.attach(world);
+        },
+        scene_->world);
+    solverPanel_.selectedConstraint = -1;
     if (controls_.draw.sceneName.empty() || reframe) {
       const FrameSettings settings = frameSettings(options_.frame, scene_->info.name, 1, 1);
       controls_.draw = settings.draw;
@@ -173,6 +184,19 @@ class ViewSession {
 
   template <int D>
   void advance(World<D>& world) {
+    if (solverPanel_.toggleRun) controls_.playing = !controls_.playing;
+    // Inside a step: one solver iteration or one substep at a time (the panel pauses).
+    if (solverPanel_.stepIteration || solverPanel_.stepSubstep) {
+      controls_.playing = false;
+      if (solverPanel_.stepIteration) world.advanceIteration();
+      else world.advanceSubstep();
+      if (!world.isFinite()) message_ = "the simulation diverged inside step " + std::to_string(world.stepCount() + 1);
+    }
+    if (solverPanel_.stepFrame) {
+      controls_.playing = false;
+      ++controls_.stepRequests;
+    }
+    solverPanel_.stepIteration = solverPanel_.stepSubstep = solverPanel_.stepFrame = solverPanel_.toggleRun = false;
     int steps = controls_.stepRequests;
     controls_.stepRequests = 0;
     if (controls_.playing) {
@@ -220,6 +244,8 @@ class ViewSession {
   std::vector<std::string> sceneIds_ = builtinSceneIds();
   std::unique_ptr<Scene> scene_;
   ViewControls controls_;
+  SolverLab lab_;
+  SolverPanelState solverPanel_;
   FrameView view_;
   bool needsFraming_ = true;
   double pendingSteps_ = 0.0;

@@ -88,6 +88,24 @@ void World<D>::step() {
 }
 
 template <int D>
+void World<D>::advanceIteration() {
+  for (;;) {
+    const StepPhase ran = phase_;
+    advancePhase();
+    if (ran == StepPhase::SolveIteration || ran == StepPhase::StoreImpulses) return;
+  }
+}
+
+template <int D>
+void World<D>::advanceSubstep() {
+  for (;;) {
+    const StepPhase ran = phase_;
+    advancePhase();
+    if (ran == StepPhase::StoreImpulses) return;
+  }
+}
+
+template <int D>
 void World<D>::advancePhase() {
   switch (phase_) {
     case StepPhase::IntegrateVelocities:

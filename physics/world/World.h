@@ -56,6 +56,10 @@ class World {
   // --- stepping ---------------------------------------------------------------------
   void step();          // finish the current step (all of it, when between steps)
   void advancePhase();  // run the phase at the cursor and move the cursor on
+  // Run phases up to and including the next solver iteration; in a substep with no
+  // iterations, to the end of that substep.
+  void advanceIteration();
+  void advanceSubstep();  // run phases to the end of the current substep
 
   bool atStepStart() const { return phase_ == StepPhase::IntegrateVelocities && substep_ == 0; }
   StepPhase phase() const { return phase_; }  // the phase advancePhase() runs next

@@ -60,6 +60,9 @@ struct DrawList {
   std::vector<SolidBox> boxes;
   std::vector<SolidSphere> spheres;
   std::vector<Tube> tubes;
+  // Drawn over everything else, so what is selected shows through bodies in front of it.
+  std::vector<SolidSphere> frontSpheres;
+  std::vector<Tube> frontTubes;
   std::vector<Label> labels;
   std::vector<std::string> overlayLines;  // drawn top left, one per line
   Legend legend;

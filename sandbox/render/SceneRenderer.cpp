@@ -150,6 +150,12 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
   fineSphereInstances_.clear();
   coarseSphereInstances_.clear();
   cylinderInstances_.clear();
+  const auto clearInstances = [&] {
+    cubeInstances_.clear();
+    fineSphereInstances_.clear();
+    coarseSphereInstances_.clear();
+    cylinderInstances_.clear();
+  };
   // A sphere under about 10 pixels across gets the coarse mesh.
   const float pixelsPerMetreAtUnitDistance =
       float(height) / (camera.orthographic ? camera.orthoHeight : 2.0f * std::tan(0.5f * camera.fovYDegrees * 3.14159265f / 180.0f));
@@ -159,19 +165,22 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
     const bool small = 2.0f * radius * pixelsPerMetreAtUnitDistance / distance < 10.0f;
     appendInstance(small ? coarseSphereInstances_ : fineSphereInstances_, Mat3::Identity(), Vec3::Constant(radius), centre, colour);
   };
+  const auto addTubes = [&](const std::vector<Tube>& tubes) {
+    for (const Tube& tube : tubes) {
+      const Vec3 span = tube.to - tube.from;
+      const float length = span.norm();
+      if (length > 1e-7f) {
+        appendInstance(cylinderInstances_, rotationAlong(span / length), Vec3(tube.radius, length, tube.radius),
+                       tube.from, tube.colour);
+      }
+      if (tube.roundEnds) {
+        for (const Vec3& end : {tube.from, tube.to}) addSphere(end, tube.radius, tube.colour);
+      }
+    }
+  };
   for (const SolidBox& box : list.boxes) appendInstance(cubeInstances_, box.rotation, box.halfExtents, box.centre, box.colour);
   for (const SolidSphere& s : list.spheres) addSphere(s.centre, s.radius, s.colour);
-  for (const Tube& tube : list.tubes) {
-    const Vec3 span = tube.to - tube.from;
-    const float length = span.norm();
-    if (length > 1e-7f) {
-      appendInstance(cylinderInstances_, rotationAlong(span / length), Vec3(tube.radius, length, tube.radius),
-                     tube.from, tube.colour);
-    }
-    if (tube.roundEnds) {
-      for (const Vec3& end : {tube.from, tube.to}) addSphere(end, tube.radius, tube.colour);
-    }
-  }
+  addTubes(list.tubes);
 
   if (grid.visible) {
     // In 3D a light ground plane just under the grid lines.
@@ -193,10 +202,21 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
                         back = view.block<1, 3>(2, 0).transpose();
   const Eigen::Vector3f light = (-0.45f * right + 0.6f * up + 0.8f * back + 0.4f * Eigen::Vector3f::UnitY()).normalized();
   glUniform3f(meshProgram_.uniform("lightDirection"), light.x(), light.y(), light.z());
-  drawInstances(cube_, cubeInstances_);
-  drawInstances(fineSphere_, fineSphereInstances_);
-  drawInstances(coarseSphere_, coarseSphereInstances_);
-  drawInstances(cylinder_, cylinderInstances_);
+  const auto drawAll = [&] {
+    drawInstances(cube_, cubeInstances_);
+    drawInstances(fineSphere_, fineSphereInstances_);
+    drawInstances(coarseSphere_, coarseSphereInstances_);
+    drawInstances(cylinder_, cylinderInstances_);
+  };
+  drawAll();
+  // The front layer: depth cleared, so it shows through whatever is in front of it.
+  if (!list.frontSpheres.empty() || !list.frontTubes.empty()) {
+    clearInstances();
+    for (const SolidSphere& s : list.frontSpheres) addSphere(s.centre, s.radius, s.colour);
+    addTubes(list.frontTubes);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    drawAll();
+  }
   glBindVertexArray(0);
 }
 

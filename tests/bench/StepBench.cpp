@@ -28,6 +28,29 @@ void hangingChainStep(benchmark::State& state) {
 }
 BENCHMARK(hangingChainStep)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
+// The same with a trace sink attached that only counts: the price of watching.
+// hangingChainStep above is the price without a sink, which is the solver's plain loop.
+class CountingSink final : public TraceSink {
+ public:
+  void record(const TracePoint&, const RowIterationRecord& row) override { sum += row.deltaLambda; }
+  double sum = 0.0;
+};
+
+void hangingChainStepTraced(benchmark::State& state) {
+  const int links = int(state.range(0));
+  auto settings = testing::settingsWith<2>({0.0, -9.81}, 1.0 / 60.0, 8);
+  World<2> world = testing::hangingChain<2>(links, 0.5, 1.0, settings);
+  CountingSink sink;
+  world.setTraceSink(&sink);
+  for (int i = 0; i < 10; ++i) world.step();
+  for (auto _ : state) {
+    world.step();
+    benchmark::ClobberMemory();
+  }
+  benchmark::DoNotOptimize(sink.sum);
+}
+BENCHMARK(hangingChainStepTraced)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
 void hangingChainStep3D(benchmark::State& state) {
   const int links = int(state.range(0));
   auto settings = testing::settingsWith<3>({0.0, -9.81, 0.0}, 1.0 / 60.0, 8);

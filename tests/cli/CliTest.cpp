@@ -340,4 +340,19 @@ TEST_F(Cli, TraceFiltersAreChecked) {
   EXPECT_TRUE(filesInDir().empty());
 }
 
+TEST_F(Cli, SnapshotInsideAStep) {
+  const fs::path out = dir_ / "panel.png";
+  Result r = run("snapshot seed_rope_bridge --step 1 --iteration 10 --overlay solver --size 640x400 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("inside step 1, after iteration 10"), std::string::npos) << r.out;
+  EXPECT_TRUE(startsWith(readAll(out), pngSignature));
+  fs::remove(out);
+  expectOneLineError(run("snapshot seed_rope_bridge --step 1 --iteration 11 --out " + out.string()), 1, "10 iterations");
+  expectOneLineError(run("snapshot seed_rope_bridge --step 0 --iteration 1 --out " + out.string()), 1, "--iteration");
+  expectOneLineError(run("snapshot seed_rope_bridge --overlay panel --out " + out.string()), 1, "--overlay");
+  expectOneLineError(run("snapshot seed_rope_bridge --highlight rod99 --out " + out.string()), 1, "'rod99'");
+  EXPECT_EQ(run("snapshot seed_rope_bridge --iteration 2 --out " + out.string()).status, 2);  // needs --step
+  EXPECT_TRUE(filesInDir().empty());
+}
+
 }  // namespace

@@ -89,5 +89,33 @@ TEST(Determinism, TracingChangesNothing) {
   }
 }
 
+
+// One iteration or one substep at a time, as the solver panel steps, ends exactly where
+// whole steps end.
+TEST(Determinism, IterationByIterationAndSubstepBySubstepEqualStep) {
+  for (int mode = 0; mode < 2; ++mode) {
+    Scene stepped = testing::loadBuiltinScene("ninja_rope_swing");
+    Scene inside = testing::loadBuiltinScene("ninja_rope_swing");
+    World<2>& a = std::get<World<2>>(stepped.world);
+    World<2>& b = std::get<World<2>>(inside.world);
+    auto settings = a.settings();
+    settings.solver.substeps = 3;
+    a.setSettings(settings);
+    b.setSettings(settings);
+    long calls = 0;
+    for (int i = 0; i < 50; ++i) {
+      a.step();
+      do {
+        if (mode == 0) b.advanceIteration();
+        else b.advanceSubstep();
+        ++calls;
+      } while (!b.atStepStart());
+    }
+    EXPECT_TRUE(bitIdentical(a, b)) << (mode == 0 ? "iterations" : "substeps");
+    const long expected = mode == 0 ? 50L * 3 * (settings.solver.iterations + 1) : 50L * 3;
+    EXPECT_EQ(calls, expected);  // each substep: its iterations, then the positions and impulses
+  }
+}
+
 }  // namespace
 }  // namespace tether

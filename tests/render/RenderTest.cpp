@@ -45,7 +45,7 @@ Snapshot renderScene(const std::string& file, long step) {
   options.scene = (sceneDir / file).string();
   options.step = step;
   options.frame.size = "640x360";
-  options.frame.overlay = true;
+  options.frame.overlay = "text";
   options.frame.labels = "all";
   return takeSnapshot(options);
 }
@@ -83,6 +83,22 @@ void expectMatchesGolden(const Snapshot& frame, const std::string& name) {
 TEST(GoldenImage, Scene2D) { expectMatchesGolden(renderScene("primitives_2d.json", 20), "primitives_2d"); }
 
 TEST(GoldenImage, Scene3D) { expectMatchesGolden(renderScene("primitives_3d.json", 20), "primitives_3d"); }
+
+// The solver panel off-screen, stopped inside the tutorial's rope bridge: step 1 after
+// its third iteration, rod5 selected (its row highlighted, its force drawn).
+TEST(GoldenImage, SolverPanel) {
+  SnapshotOptions options;
+  options.scene = "seed_rope_bridge";
+  options.step = 1;
+  options.iteration = 3;
+  options.frame.size = "960x600";
+  options.frame.overlay = "solver";
+  options.frame.highlight = "rod5";
+  const Snapshot frame = takeSnapshot(options);
+  EXPECT_EQ(frame.step, 0);
+  EXPECT_EQ(frame.iteration, 3);
+  expectMatchesGolden(frame, "solver_panel");
+}
 
 // The golden comparison is not blind: a changed scene fails it.
 TEST(GoldenImage, ADifferentMomentDoesNotMatch) {

@@ -1,0 +1,47 @@
+#pragma once
+// What the solver panel shows: every row of the substep being solved, iteration by
+// iteration, recorded through the trace sink. Works the same whether the world is
+// stepped whole or one iteration at a time (World::advanceIteration).
+
+#include <string>
+#include <vector>
+
+#include "physics/world/World.h"
+
+namespace tether::sandbox {
+
+class SolverLab final : public TraceSink {
+ public:
+  // Names the rows after the world's constraints and attaches the lab as its sink.
+  template <int D>
+  void attach(World<D>& world);
+
+  void record(const TracePoint& where, const RowIterationRecord& row) override;
+
+  int rowCount() const { return int(constraintOfRow_.size()); }
+  int constraintOfRow(int row) const { return constraintOfRow_[size_t(row)]; }
+  int rowInConstraint(int row) const { return rowInConstraint_[size_t(row)]; }
+  const std::string& constraintName(int row) const { return names_[size_t(constraintOfRow_[size_t(row)])]; }
+
+  // The point of the last record (step, substep, iteration), and how many iterations of
+  // this substep have been recorded.
+  const TracePoint& where() const { return where_; }
+  int iterationsRecorded() const { return iterationOfRecord_.empty() ? 0 : iterationOfRecord_.back(); }
+  // The last record of a row in this substep, or nullptr before its first iteration.
+  const RowIterationRecord* latest(int row) const;
+
+  // Per iteration of this substep: max over rows of |J v + b| as the sweep found it,
+  // the work left for that iteration (0 once the rows agree).
+  std::vector<float> residualByIteration() const;
+  // Per iteration of this substep: the row's accumulated lambda after it.
+  std::vector<float> lambdaByIteration(int row) const;
+
+ private:
+  std::vector<int> constraintOfRow_, rowInConstraint_;
+  std::vector<std::string> names_;
+  std::vector<RowIterationRecord> records_;  // this substep, in the order they came
+  std::vector<int> iterationOfRecord_;       // from 1
+  TracePoint where_{};
+};
+
+}  // namespace tether::sandbox

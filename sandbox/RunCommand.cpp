@@ -77,6 +77,11 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunOptions& options) 
     // A GIF at 1280x720 is large; it defaults to half that.
     const bool gifOnly = options.frames.empty() && videoFormat(options.video) == "gif";
     frameLook = frameSettings(options.frame, info.name, gifOnly ? 640 : 1280, gifOnly ? 360 : 720);
+    if (frameLook.solverPanel) {
+      throw CommandError("--overlay solver: frames of a run show the text overlay only; the solver panel is in "
+                         "`sandbox snapshot SCENE --step N --iteration K --overlay solver` and `sandbox view`");
+    }
+    frameLook.draw.highlightConstraint = highlightedConstraint(options.frame, world);
     recorder = std::make_unique<FrameRecorder>(FrameOutputs{options.frames, options.video, options.every},
                                                frameLook, steps, world.settings().dt);
     view = frameView(info.camera, boundsOverRun(options.scene, options.simulation, steps, options.every, frameLook.draw), D,

@@ -3,7 +3,13 @@
 add_library(tether_physics
   body/Shape.cpp
   constraints/BallSocketConstraint.cpp
+  solvers/DirectSolver.cpp
+  solvers/ExactRowSolve.cpp
   solvers/GaussSeidelSolver.cpp
+  solvers/JacobiSolver.cpp
+  solvers/SoftStepSolver.cpp
+  solvers/TutorialSolver.cpp
+  solvers/XpbdSolver.cpp
   solvers/SolverFactory.cpp
   world/World.cpp
   world/Measures.cpp

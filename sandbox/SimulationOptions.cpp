@@ -22,11 +22,23 @@ void addSimulationOptions(CLI::App& command, SimulationOptions& o, bool withDura
     command.add_option("--time", o.time, "Simulated seconds")->excludes(steps);
   }
   command.add_option("--dt", o.dt, "Time step, seconds");
-  command.add_option("--solver", o.solver, "Solver name (gauss-seidel)");
+  command.add_option("--solver", o.solver, "gauss-seidel, jacobi, soft-step, xpbd, position-projection, direct, tutorial");
   command.add_option("--iterations", o.iterations, "Solver iterations per substep");
   command.add_option("--substeps", o.substeps, "Substeps per step");
   command.add_option("--beta", o.beta, "Baumgarte factor, 0 to 1");
   command.add_option("--warm-start", o.warmStart, "on or off")->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--stabilisation,--stabilization", o.stabilisation, "baumgarte, none or position")
+      ->check(CLI::IsMember({"baumgarte", "none", "position"}));
+  command.add_option("--position-iterations", o.positionIterations, "Position iterations (position projection)");
+  command.add_option("--accumulate", o.accumulate, "Clamp the accumulated impulse: on or off")
+      ->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--order", o.order, "Gauss-Seidel row order: forward, reverse or shuffled")
+      ->check(CLI::IsMember({"forward", "reverse", "shuffled"}));
+  command.add_option("--seed", o.seed, "Seed of the shuffled order");
+  command.add_option("--relaxation", o.relaxation, "Jacobi relaxation omega, 0 to 2");
+  command.add_option("--hertz", o.hertz, "Soft step: stiffness in hertz");
+  command.add_option("--damping-ratio", o.dampingRatio, "Soft step: damping ratio");
+  command.add_option("--compliance", o.compliance, "XPBD compliance, metres per newton");
 }
 
 template <int D>
@@ -62,6 +74,26 @@ WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const
     s.solver.beta = *o.beta;
   }
   if (o.warmStart) s.solver.warmStart = *o.warmStart == "on";
+  if (o.stabilisation) s.solver.stabilisation = *o.stabilisation;
+  if (o.positionIterations) {
+    if (*o.positionIterations < 0) throw CommandError("--position-iterations: expected a whole number >= 0");
+    s.solver.positionIterations = *o.positionIterations;
+  }
+  if (o.accumulate) s.solver.accumulate = *o.accumulate == "on";
+  if (o.order) s.solver.order = *o.order;
+  if (o.seed) s.solver.seed = *o.seed;
+  auto checked = [](std::optional<double> value, const char* option, double lo, double hi, double current) {
+    if (!value) return current;
+    if (!(*value >= lo && *value <= hi)) {
+      throw CommandError(std::string(option) + ": expected a number from " + formatNumber(lo) + " to " +
+                         formatNumber(hi) + ", got " + formatNumber(*value));
+    }
+    return *value;
+  };
+  s.solver.relaxation = checked(o.relaxation, "--relaxation", 0.0, 2.0, s.solver.relaxation);
+  s.solver.hertz = checked(o.hertz, "--hertz", 1e-6, 1e12, s.solver.hertz);
+  s.solver.dampingRatio = checked(o.dampingRatio, "--damping-ratio", 0.0, 1e6, s.solver.dampingRatio);
+  s.solver.compliance = checked(o.compliance, "--compliance", 0.0, 1e12, s.solver.compliance);
   return s;
 }
 

@@ -22,6 +22,15 @@ struct SimulationOptions {
   std::optional<int> substeps;
   std::optional<double> beta;
   std::optional<std::string> warmStart;  // "on" or "off"
+  std::optional<std::string> stabilisation;
+  std::optional<int> positionIterations;
+  std::optional<std::string> accumulate;  // "on" or "off"
+  std::optional<std::string> order;
+  std::optional<unsigned> seed;
+  std::optional<double> relaxation;
+  std::optional<double> hertz;
+  std::optional<double> dampingRatio;
+  std::optional<double> compliance;
 };
 
 // --dt, --solver, --iterations, --substeps, --beta, --warm-start; with withDuration also

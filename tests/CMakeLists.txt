@@ -25,6 +25,7 @@ tether_test_suite(physics_tests
   physics/ReferenceLoopTest.cpp
   physics/HardCasesTest.cpp
   physics/TraceTest.cpp
+  physics/SolverFamilyTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

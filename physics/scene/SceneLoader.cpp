@@ -121,6 +121,25 @@ class SceneBuilder {
       s.beta = solver.inRange("beta", 0.0, 1.0).value_or(s.beta);
       s.slop = solver.nonNegative("slop").value_or(s.slop);
       s.warmStart = solver.boolean("warm_start").value_or(s.warmStart);
+      if (auto stabilisation = solver.string("stabilisation")) {
+        if (*stabilisation != "baumgarte" && *stabilisation != "none" && *stabilisation != "position") {
+          solver.failValue("stabilisation", "\"baumgarte\", \"none\" or \"position\"", *stabilisation);
+        }
+        s.stabilisation = *stabilisation;
+      }
+      s.positionIterations = solver.integer("position_iterations", 0).value_or(s.positionIterations);
+      s.accumulate = solver.boolean("accumulate").value_or(s.accumulate);
+      if (auto order = solver.string("order")) {
+        if (*order != "forward" && *order != "reverse" && *order != "shuffled") {
+          solver.failValue("order", "\"forward\", \"reverse\" or \"shuffled\"", *order);
+        }
+        s.order = *order;
+      }
+      s.seed = unsigned(solver.integer("seed", 0).value_or(int(s.seed)));
+      s.relaxation = solver.inRange("relaxation", 0.0, 2.0).value_or(s.relaxation);
+      s.hertz = solver.positive("hertz").value_or(s.hertz);
+      s.dampingRatio = solver.nonNegative("damping_ratio").value_or(s.dampingRatio);
+      s.compliance = solver.nonNegative("compliance").value_or(s.compliance);
       solver.rejectUnknownFields();
     }
     return settings;

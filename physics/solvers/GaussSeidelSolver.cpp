@@ -1,40 +1,41 @@
 #include "physics/solvers/GaussSeidelSolver.h"
 
 #include <algorithm>
+#include <numeric>
+
+#include "physics/solvers/RowReport.h"
 
 namespace tether {
 
 namespace {
 
-// One sweep over the rows, each solved against the velocities the rows before it left:
-//   lambda* = lambda - m_eff (J v + b),  lambda = clamp(lambda*, lower, upper),
-//   v += M^-1 J^T (lambda - lambda_old).
-// Traced is a compile-time switch, so the untraced loop has no trace code in it.
+// One sweep over the rows in the given order (empty: forward), each solved against the
+// velocities the rows before it left. Traced is a compile-time switch, so the untraced
+// loop has no trace code in it.
 template <bool Traced, int D>
-void sweep(SolverContext<D>& context) {
+void sweep(SolverContext<D>& context, const std::vector<int>& order) {
   const std::span<Body<D>> bodies = context.bodies;
-  for (size_t i = 0; i < context.rows.size(); ++i) {
+  const bool accumulate = context.settings.accumulate;
+  const size_t count = context.rows.size();
+  for (size_t k = 0; k < count; ++k) {
+    const size_t i = order.empty() ? k : size_t(order[k]);
     Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, bodies);
-    const double unclamped = row.lambda - row.effectiveMass * (jv + row.bias);
-    const double clamped = std::clamp(unclamped, row.lower, row.upper);
+    double unclamped, clamped;
+    if (accumulate) {
+      unclamped = row.lambda - row.effectiveMass * (jv + row.bias);
+      clamped = std::clamp(unclamped, row.lower, row.upper);
+    } else {  // clamp the increment alone, as if this iteration were the first
+      unclamped = -row.effectiveMass * (jv + row.bias);
+      clamped = std::clamp(unclamped, row.lower, row.upper);
+      unclamped += row.lambda;
+      clamped += row.lambda;
+    }
     const double deltaLambda = clamped - row.lambda;
     row.lambda = clamped;
     applyImpulse(row, deltaLambda, bodies);
     if constexpr (Traced) {
-      RowIterationRecord record;
-      record.row = int(i);
-      record.C = row.C;
-      record.jvBefore = jv;
-      record.bias = row.bias;
-      record.effectiveMass = row.effectiveMass;
-      record.deltaLambda = deltaLambda;
-      record.lambda = row.lambda;
-      record.lower = row.lower;
-      record.upper = row.upper;
-      record.clamped = clamped != unclamped;
-      record.jvAfter = jacobianTimesVelocity<D>(row, bodies);
-      context.trace->record(context.where, record);
+      reportRow(context, int(i), row, jv, deltaLambda, clamped != unclamped, jacobianTimesVelocity<D>(row, bodies));
     }
   }
 }
@@ -42,12 +43,46 @@ void sweep(SolverContext<D>& context) {
 }  // namespace
 
 template <int D>
+void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
+  Solver<D>::prepare(context);
+  const std::string& order = context.settings.order;
+  if (order == "forward") {
+    order_.clear();
+    return;
+  }
+  order_.resize(context.rows.size());
+  std::iota(order_.begin(), order_.end(), 0);
+  if (order == "reverse") {
+    std::reverse(order_.begin(), order_.end());
+  } else {  // shuffled: Fisher-Yates from our own generator (std::shuffle may differ by library)
+    if (!seeded_ || seed_ != context.settings.seed) {
+      shuffle_.seed(context.settings.seed);
+      seed_ = context.settings.seed;
+      seeded_ = true;
+    }
+    for (size_t i = order_.size(); i > 1; --i) {
+      const size_t j = size_t(shuffle_() % i);
+      std::swap(order_[i - 1], order_[j]);
+    }
+  }
+}
+
+template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
-  if (context.trace) sweep<true>(context);
-  else sweep<false>(context);
+  if (context.trace) sweep<true>(context, order_);
+  else sweep<false>(context, order_);
+}
+
+template <int D>
+void PositionProjectionSolver<D>::prepare(SolverContext<D>& context) {
+  GaussSeidelSolver<D>::prepare(context);
+  // No Baumgarte bias: only a slack limit keeps its speculative C / h.
+  for (Row<D>& row : context.rows) row.bias = baumgarteBias(row.kind, row.C, 0.0, 0.0, context.h);
 }
 
 template class GaussSeidelSolver<2>;
 template class GaussSeidelSolver<3>;
+template class PositionProjectionSolver<2>;
+template class PositionProjectionSolver<3>;
 
 }  // namespace tether

@@ -26,6 +26,9 @@ struct SolverContext {
   double h;  // substep length, seconds
   TraceSink* trace = nullptr;  // when set, iterate() reports every row to it
   TracePoint where{};          // the step, substep and iteration being solved
+  // The exact solution of these rows at the start of the solve, when the trace wants
+  // it (empty otherwise): solvers copy it into their records.
+  std::span<const double> exactLambda{};
 };
 
 template <int D>
@@ -34,12 +37,13 @@ class Solver {
   virtual ~Solver() = default;
   virtual const char* name() const = 0;
 
-  // Default stabilisation: Baumgarte with the settings' beta and slop.
+  // Default stabilisation, as the settings choose: Baumgarte with beta and slop, or no
+  // bias at all ("none", "position"; a slack limit keeps its speculative bias C / h).
   virtual void prepare(SolverContext<D>& context) {
-    for (Row<D>& row : context.rows) {
-      row.bias = baumgarteBias(row.kind, row.C, context.settings.beta, context.settings.slop,
-                               context.h);
-    }
+    const bool baumgarte = context.settings.stabilisation == "baumgarte";
+    const double beta = baumgarte ? context.settings.beta : 0.0;
+    const double slop = baumgarte ? context.settings.slop : 0.0;
+    for (Row<D>& row : context.rows) row.bias = baumgarteBias(row.kind, row.C, beta, slop, context.h);
   }
 
   // Each row starts from the lambda it was given (the previous substep's when warm
@@ -51,6 +55,16 @@ class Solver {
   }
 
   virtual void iterate(SolverContext<D>& context) = 0;
+
+  // Velocity iterations without bias after the positions have moved (soft step's relax
+  // pass); most solvers have none.
+  virtual int relaxIterations(const SolverSettings&) const { return 0; }
+  virtual void relax(SolverContext<D>&) {}
+
+  // Nonlinear Gauss-Seidel position iterations after the positions have moved.
+  virtual int positionIterations(const SolverSettings& settings) const {
+    return settings.stabilisation == "position" ? settings.positionIterations : 0;
+  }
 };
 
 }  // namespace tether

@@ -1,17 +1,29 @@
 #include "physics/solvers/SolverFactory.h"
 
+#include "physics/solvers/DirectSolver.h"
 #include "physics/solvers/GaussSeidelSolver.h"
+#include "physics/solvers/JacobiSolver.h"
+#include "physics/solvers/SoftStepSolver.h"
+#include "physics/solvers/TutorialSolver.h"
+#include "physics/solvers/XpbdSolver.h"
 
 namespace tether {
 
 const std::vector<std::string>& availableSolvers() {
-  static const std::vector<std::string> names = {"gauss-seidel"};
+  static const std::vector<std::string> names = {"gauss-seidel", "jacobi",  "soft-step", "xpbd",
+                                                 "position-projection", "direct", "tutorial"};
   return names;
 }
 
 template <int D>
 std::unique_ptr<Solver<D>> makeSolver(std::string_view name) {
   if (name == "gauss-seidel") return std::make_unique<GaussSeidelSolver<D>>();
+  if (name == "jacobi") return std::make_unique<JacobiSolver<D>>();
+  if (name == "soft-step") return std::make_unique<SoftStepSolver<D>>();
+  if (name == "xpbd") return std::make_unique<XpbdSolver<D>>();
+  if (name == "position-projection") return std::make_unique<PositionProjectionSolver<D>>();
+  if (name == "direct") return std::make_unique<DirectSolver<D>>();
+  if (name == "tutorial") return std::make_unique<TutorialSolver<D>>();
   return nullptr;
 }
 

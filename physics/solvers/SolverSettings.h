@@ -1,5 +1,6 @@
 #pragma once
-// The settings a scene file (or the command line) gives the solver.
+// The settings a scene file (or the command line) gives the solver. Each solver reads
+// the ones that concern it; the rest are ignored.
 
 #include <string>
 
@@ -12,6 +13,17 @@ struct SolverSettings {
   double beta = 0.1;      // Baumgarte factor: the fraction of C removed per substep
   double slop = 0.0;      // |C| (metres or radians) tolerated before the bias acts
   bool warmStart = true;  // start each substep from the previous substep's lambda
+  // How position error is fed back: "baumgarte" (beta, slop), "none", or "position"
+  // (no bias; nonlinear Gauss-Seidel position iterations after the positions move).
+  std::string stabilisation = "baumgarte";
+  int positionIterations = 3;     // with "position" stabilisation
+  bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment)
+  std::string order = "forward";  // gauss-seidel: forward, reverse or shuffled
+  unsigned seed = 1;              // gauss-seidel, shuffled order
+  double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied
+  double hertz = 60.0;            // soft-step: stiffness of the soft constraint
+  double dampingRatio = 1.0;      // soft-step: its damping ratio zeta
+  double compliance = 0.0;        // xpbd: alpha, metres per newton (0: rigid)
 };
 
 }  // namespace tether

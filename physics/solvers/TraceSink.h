@@ -10,9 +10,13 @@
 //   lambda         the accumulated impulse after it; lower <= lambda <= upper
 //   clamped        whether the clamp changed the unclamped lambda
 //   jvAfter        J v right after the row's update (0 - b for a row that converged)
+//   exactLambda    the exact solution of the same rows at the start of the solve (the
+//                  direct solver's answer), NaN when not computed
 //
 // A solver reports rows only when a sink is attached (SolverContext::trace); without one
 // it runs its plain loop, so the trace costs nothing when nobody reads it.
+
+#include <limits>
 
 namespace tether {
 
@@ -28,6 +32,7 @@ struct RowIterationRecord {
   double upper = 0.0;
   bool clamped = false;
   double jvAfter = 0.0;
+  double exactLambda = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Where in the step a record was made. step counts from 1 (the step being taken),
@@ -36,7 +41,7 @@ struct TracePoint {
   long step = 0;
   int substep = 0;
   int iteration = 0;
-  const char* phase = "velocity";  // the velocity iterations of the solve
+  const char* phase = "velocity";  // "velocity" iterations of the solve, or "relax"
 };
 
 class TraceSink {

@@ -6,6 +6,9 @@
 //   WarmStart            rows start from last substep's lambda (or 0), J^T lambda applied
 //   SolveIteration       one solver iteration over all rows; repeated K times
 //   IntegratePositions   x += h v, rotation turned by h w (semi-implicit Euler)
+//   RelaxIteration       velocity iterations without bias (soft step); R times, often 0
+//   ProjectPositions     one nonlinear Gauss-Seidel position iteration (position
+//                        projection); P times, often 0
 //   StoreImpulses        lambda kept for warm starting the next substep
 //
 // World::advancePhase() runs exactly one of these (one iteration for SolveIteration);
@@ -19,6 +22,8 @@ enum class StepPhase {
   WarmStart,
   SolveIteration,
   IntegratePositions,
+  RelaxIteration,
+  ProjectPositions,
   StoreImpulses,
 };
 
@@ -29,6 +34,8 @@ inline const char* stepPhaseName(StepPhase phase) {
     case StepPhase::WarmStart: return "warm_start";
     case StepPhase::SolveIteration: return "solve";
     case StepPhase::IntegratePositions: return "integrate_positions";
+    case StepPhase::RelaxIteration: return "relax";
+    case StepPhase::ProjectPositions: return "project_positions";
     case StepPhase::StoreImpulses: return "store_impulses";
   }
   return "?";

@@ -1,7 +1,10 @@
 #include "physics/world/World.h"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "physics/body/Gyroscopic.h"
 #include "physics/solvers/SolverFactory.h"
@@ -92,7 +95,10 @@ void World<D>::advanceIteration() {
   for (;;) {
     const StepPhase ran = phase_;
     advancePhase();
-    if (ran == StepPhase::SolveIteration || ran == StepPhase::StoreImpulses) return;
+    if (ran == StepPhase::SolveIteration || ran == StepPhase::RelaxIteration || ran == StepPhase::ProjectPositions ||
+        ran == StepPhase::StoreImpulses) {
+      return;
+    }
   }
 }
 
@@ -128,8 +134,11 @@ void World<D>::advancePhase() {
     case StepPhase::SolveIteration: {
       auto context = solverContext(substepLength());
       if (traceSink_) {
+        // exact_lambda: the direct answer for these rows from where the solve starts.
+        if (iterationsDone_ == 0 && !exactSolve_.solve(rows_, bodies_, exactLambda_)) exactLambda_.clear();
         context.trace = traceSink_;
         context.where = TracePoint{stepCount_ + 1, substep_, iterationsDone_ + 1, "velocity"};
+        context.exactLambda = exactLambda_;
       }
       solver_->iterate(context);
       if (++iterationsDone_ >= settings_.solver.iterations) phase_ = StepPhase::IntegratePositions;
@@ -137,7 +146,22 @@ void World<D>::advancePhase() {
     }
     case StepPhase::IntegratePositions:
       integratePositions(substepLength());
-      phase_ = StepPhase::StoreImpulses;
+      relaxDone_ = projectionsDone_ = 0;
+      phase_ = phaseAfterPositions(0, 0);
+      break;
+    case StepPhase::RelaxIteration: {
+      auto context = solverContext(substepLength());
+      if (traceSink_) {
+        context.trace = traceSink_;
+        context.where = TracePoint{stepCount_ + 1, substep_, relaxDone_ + 1, "relax"};
+      }
+      solver_->relax(context);
+      phase_ = phaseAfterPositions(++relaxDone_, 0);
+      break;
+    }
+    case StepPhase::ProjectPositions:
+      projectPositions();
+      phase_ = phaseAfterPositions(relaxDone_, ++projectionsDone_);
       break;
     case StepPhase::StoreImpulses:
       storeImpulses();
@@ -147,6 +171,48 @@ void World<D>::advancePhase() {
       }
       phase_ = StepPhase::IntegrateVelocities;
       break;
+  }
+}
+
+// After the positions move: the solver's relax iterations, then its position
+// iterations, then the impulses are stored.
+template <int D>
+StepPhase World<D>::phaseAfterPositions(int relaxDone, int projectionsDone) const {
+  if (relaxDone < solver_->relaxIterations(settings_.solver)) return StepPhase::RelaxIteration;
+  if (projectionsDone < solver_->positionIterations(settings_.solver)) return StepPhase::ProjectPositions;
+  return StepPhase::StoreImpulses;
+}
+
+// One nonlinear Gauss-Seidel position iteration (Box2D 2.4's SolvePositionConstraints):
+// each constraint in turn rebuilds its rows at the poses the constraints before it left,
+// and moves its bodies by the position impulse that removes a fraction of C,
+//   delta = -effectiveMass * positionBeta * C,   x += M^-1 J^T delta,
+// with C limited to a largest correction per iteration, and limits (ropes) corrected
+// only when violated. No velocity changes: the error is removed at the position level.
+template <int D>
+void World<D>::projectPositions() {
+  using S = Space<D>;
+  constexpr double positionBeta = 0.2;    // b2_baumgarte in Box2D 2.4
+  constexpr double maxCorrection = 0.2;   // b2_maxLinearCorrection, metres
+  std::array<Row<D>, Constraint<D>::maxRows> rows;
+  for (const auto& constraint : constraints_) {
+    constraint->buildRows(bodies_, rows.data());
+    for (int j = 0; j < constraint->rowCount(); ++j) {
+      const Row<D>& row = rows[size_t(j)];
+      if ((row.kind == RowKind::AtMostZero && row.C <= 0.0) || (row.kind == RowKind::AtLeastZero && row.C >= 0.0)) continue;
+      const double C = std::clamp(row.C, -maxCorrection, maxCorrection);
+      const double delta = -row.effectiveMass * positionBeta * C;
+      for (const auto& [index, linear, angular] :
+           {std::tuple{row.bodyA, row.velocityPerImpulseA, row.angularVelocityPerImpulseA},
+            std::tuple{row.bodyB, row.velocityPerImpulseB, row.angularVelocityPerImpulseB}}) {
+        Body<D>& body = bodies_[size_t(index)];
+        body.position += linear * delta;
+        if (body.rotates()) {
+          body.rotation = S::integrate(body.rotation, angular * delta, 1.0);
+          body.updateWorldInertia();
+        }
+      }
+    }
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include "physics/body/Body.h"
 #include "physics/constraints/Constraint.h"
+#include "physics/solvers/ExactRowSolve.h"
 #include "physics/solvers/Solver.h"
 #include "physics/world/StepPhase.h"
 
@@ -88,6 +89,8 @@ class World {
   void buildRows(double h);
   void integratePositions(double h);
   void storeImpulses();
+  void projectPositions();
+  StepPhase phaseAfterPositions(int relaxDone, int projectionsDone) const;
   SolverContext<D> solverContext(double h);
 
   WorldSettings<D> settings_;
@@ -98,12 +101,17 @@ class World {
   std::vector<std::unique_ptr<Constraint<D>>> constraints_;
   std::vector<int> rowOffsets_;
   TraceSink* traceSink_ = nullptr;
+  // With a trace sink: the exact solution of each substep's rows, for exact_lambda.
+  ExactRowSolve<D> exactSolve_;
+  std::vector<double> exactLambda_;
   std::vector<Row<D>> rows_;
   bool rowsLaidOut_ = true;
 
   StepPhase phase_ = StepPhase::IntegrateVelocities;
   int substep_ = 0;
   int iterationsDone_ = 0;
+  int relaxDone_ = 0;
+  int projectionsDone_ = 0;
   long stepCount_ = 0;
   double timeBase_ = 0.0;  // time() = timeBase_ + (steps since) * dt, exact for fixed dt
   long stepsAtTimeBase_ = 0;

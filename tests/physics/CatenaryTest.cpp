@@ -62,9 +62,20 @@ TEST(Catenary, ExactSolutionIsConsistent) {
 
 // Runs a built-in bridge scene (bodies start, link1..linkN, end; rods of one length)
 // for the given time and compares its rest shape with the exact discrete catenary.
-void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds) {
+// solver: the scene's own when empty; tolerance: of the rest shape, in rod lengths.
+void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, const std::string& solver = "",
+                                    double tolerance = 1e-7, int substeps = 0) {
   Scene scene = testing::loadBuiltinScene(sceneId);
   World<3>& world = std::get<World<3>>(scene.world);
+  if (!solver.empty()) {
+    auto settings = world.settings();
+    settings.solver.type = solver;
+    if (substeps > 0) {
+      settings.solver.substeps = substeps;
+      settings.solver.iterations = 1;
+    }
+    world.setSettings(settings);
+  }
   const auto bodies = world.bodies();
   const int start = world.findBody("start"), end = world.findBody("end");
   ASSERT_GE(start, 0);
@@ -90,21 +101,34 @@ void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds) 
     EXPECT_NEAR((p - inPlane.x() * spanDirection + inPlane.y() * down).norm(), 0.0, 1e-9) << "stays in its plane";
     worst = std::max(worst, (inPlane - exact.nodes[size_t(i)]).norm());
   }
-  // Within a ten-millionth of the rod length of the exact rest shape.
-  EXPECT_LT(worst, 1e-7 * rodLength) << sceneId;
-  EXPECT_LT(constraintErrors(world).max, 1e-7 * rodLength) << sceneId;
+  // Within a small fraction of the rod length of the exact rest shape.
+  EXPECT_LT(worst, tolerance * rodLength) << sceneId << " " << solver;
+  EXPECT_LT(constraintErrors(world).max, tolerance * rodLength) << sceneId << " " << solver;
   // At rest each rod's impulse per step is its tension times dt; the horizontal part of
   // the first rod's tension is H.
   const auto& rod1 = *world.constraints()[0];
   const Eigen::Vector3d direction = (bodies[world.findBody("link1")].position - origin).normalized();
   const double tension = -rod1.lastStepImpulse()[0] / world.settings().dt;
   EXPECT_NEAR(tension * direction.dot(spanDirection), exact.horizontalTension,
-              1e-6 * exact.horizontalTension) << sceneId;
+              std::max(1e-6, tolerance) * exact.horizontalTension) << sceneId << " " << solver;
 }
 
 TEST(Catenary, SeedRopeBridgeSettlesIntoExactCatenary) {
   // The tutorial's own numbers: inverse mass 5, rods of 30, ends 240 apart, 120 Hz.
   checkBridgeSettlesIntoCatenary("seed_rope_bridge", 120.0);
+}
+
+// The direct solver: its rest shape is the exact catenary to 1e-6 of the rod length.
+TEST(Catenary, DirectSolverSettlesIntoExactCatenary) {
+  checkBridgeSettlesIntoCatenary("rope_bridge_si", 120.0, "direct", 1e-6);
+  checkBridgeSettlesIntoCatenary("seed_rope_bridge", 120.0, "direct", 1e-6);
+}
+
+// XPBD with zero compliance and small steps (100 substeps, one iteration each) reaches
+// the direct solver's exact answer; what is left (2.4e-6 of a rod here) falls as h^2
+// (6e-5 at 20 substeps): one unconverged iteration per substep, against gravity's h^2 g.
+TEST(Catenary, XpbdWithSmallStepsSettlesIntoExactCatenary) {
+  checkBridgeSettlesIntoCatenary("rope_bridge_si", 120.0, "xpbd", 5e-6, 100);
 }
 
 TEST(Catenary, SiRopeBridgeSettlesIntoExactCatenary) {

@@ -1,10 +1,13 @@
 #pragma once
 // Loading the built-in scenes from assets/scenes for tests.
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "physics/scene/SceneLoader.h"
 
@@ -25,6 +28,16 @@ inline std::string readFile(const std::string& path) {
 inline Scene loadBuiltinScene(const std::string& id) {
   const std::string path = builtinScenePath(id);
   return loadScene(readFile(path), path);
+}
+
+// Every scene in assets/scenes, by id, sorted.
+inline std::vector<std::string> builtinSceneIds() {
+  std::vector<std::string> ids;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TETHER_ASSET_DIR) + "/scenes")) {
+    if (entry.path().extension() == ".json") ids.push_back(entry.path().stem().string());
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 }  // namespace tether::testing

@@ -1,0 +1,122 @@
+#include "physics/solvers/ExactRowSolve.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tether {
+
+namespace {
+
+// J_i M^-1 J_j^T over the body the two rows share (the body's blocks of each row).
+template <int D>
+double coupling(const Row<D>& i, const Row<D>& j, int body) {
+  using S = Space<D>;
+  double sum = 0.0;
+  if (i.bodyA == body) {
+    if (j.bodyA == body) sum += i.linearA.dot(j.velocityPerImpulseA) + S::dot(i.angularA, j.angularVelocityPerImpulseA);
+    if (j.bodyB == body) sum += i.linearA.dot(j.velocityPerImpulseB) + S::dot(i.angularA, j.angularVelocityPerImpulseB);
+  }
+  if (i.bodyB == body) {
+    if (j.bodyA == body) sum += i.linearB.dot(j.velocityPerImpulseA) + S::dot(i.angularB, j.angularVelocityPerImpulseA);
+    if (j.bodyB == body) sum += i.linearB.dot(j.velocityPerImpulseB) + S::dot(i.angularB, j.angularVelocityPerImpulseB);
+  }
+  return sum;
+}
+
+}  // namespace
+
+template <int D>
+void ExactRowSolve<D>::assemble(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
+  rowsOfBody_.resize(bodies.size());
+  for (auto& list : rowsOfBody_) list.clear();
+  for (size_t r = 0; r < rows.size(); ++r) {
+    for (int body : {rows[r].bodyA, rows[r].bodyB}) {
+      if (!bodies[size_t(body)].isStatic()) rowsOfBody_[size_t(body)].push_back(int(r));
+    }
+  }
+  triplets_.clear();
+  for (size_t b = 0; b < rowsOfBody_.size(); ++b) {
+    for (int i : rowsOfBody_[b]) {
+      for (int j : rowsOfBody_[b]) {
+        triplets_.emplace_back(i, j, coupling(rows[size_t(i)], rows[size_t(j)], int(b)));
+      }
+    }
+  }
+  K_.resize(Eigen::Index(rows.size()), Eigen::Index(rows.size()));
+  K_.setFromTriplets(triplets_.begin(), triplets_.end());  // duplicates (two shared bodies) are summed
+}
+
+template <int D>
+bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<D>> bodies, std::vector<double>& lambda) {
+  const Eigen::Index n = Eigen::Index(rows.size());
+  lambda.resize(rows.size());
+  for (size_t r = 0; r < rows.size(); ++r) lambda[r] = rows[r].lambda;
+  if (n == 0) return true;
+  assemble(rows, bodies);
+
+  // r = J v + b for every row, from the velocities as they are now.
+  Eigen::VectorXd residual(n);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    residual[r] = jacobianTimesVelocity<D>(rows[size_t(r)], bodies) + rows[size_t(r)].bias;
+  }
+
+  // Active set: free rows are solved, fixed rows sit at a bound.
+  std::vector<char> fixed(rows.size(), 0);
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+  for (int round = 0; round <= 2 * int(n) + 2; ++round) {
+    // K_FF delta_F = -(r_F + K_FB delta_B): the fixed rows enter as known impulses,
+    // and each fixed row is an identity row of the system.
+    Eigen::SparseMatrix<double> system = K_;
+    Eigen::VectorXd rhs = -residual;
+    for (Eigen::Index c = 0; c < n; ++c) {
+      if (!fixed[size_t(c)]) continue;
+      const double bound = (lambda[size_t(c)] - rows[size_t(c)].lambda);  // delta of the fixed row
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K_, c); it; ++it) rhs[it.row()] -= it.value() * bound;
+    }
+    for (Eigen::Index k = 0; k < system.outerSize(); ++k) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(system, k); it; ++it) {
+        if (fixed[size_t(it.row())] || fixed[size_t(it.col())]) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
+      }
+    }
+    for (Eigen::Index c = 0; c < n; ++c) {
+      if (fixed[size_t(c)]) rhs[c] = lambda[size_t(c)] - rows[size_t(c)].lambda;
+      // A row with no moving body has an empty column: pin it where it is.
+      if (system.coeff(c, c) == 0.0) system.coeffRef(c, c) = 1.0, rhs[c] = 0.0;
+    }
+    if (!factor_) factor_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+    factor_->compute(system);
+    if (factor_->info() != Eigen::Success) return false;
+    delta = factor_->solve(rhs);
+
+    bool changed = false;
+    const Eigen::VectorXd after = residual + K_ * delta;  // J v + b once every delta is applied
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const Row<D>& row = rows[r];
+      const double value = row.lambda + delta[Eigen::Index(r)];
+      if (!fixed[r]) {
+        if (value > row.upper || value < row.lower) {
+          fixed[r] = 1;
+          lambda[r] = std::clamp(value, row.lower, row.upper);
+          changed = true;
+        } else {
+          lambda[r] = value;
+        }
+      } else {
+        // At the upper bound the row wants more (J v + b < 0); at the lower, less. Free it
+        // when the velocity says otherwise.
+        const bool atUpper = lambda[r] >= row.upper;
+        if ((atUpper && after[Eigen::Index(r)] > 1e-12) || (!atUpper && after[Eigen::Index(r)] < -1e-12)) {
+          fixed[r] = 0;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) return true;
+  }
+  return true;
+}
+
+template class ExactRowSolve<2>;
+template class ExactRowSolve<3>;
+
+}  // namespace tether

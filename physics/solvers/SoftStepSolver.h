@@ -1,0 +1,41 @@
+#pragma once
+// Soft step (Catto, "Solver2D" 2024 and Box2D v3): substeps, soft constraints, and a
+// relax pass. A rigid row is treated as a stiff damped spring of frequency f (hertz)
+// and damping ratio zeta; with omega = 2 pi f and the substep h,
+//
+//   a1 = 2 zeta + h omega,   a2 = h omega a1,   a3 = 1 / (1 + a2)
+//   bias rate  = omega / a1          (the velocity target is -bias rate * C)
+//   mass scale = a2 a3,   impulse scale = a3
+//   delta lambda = -effectiveMass mass scale (J v + bias rate C) - impulse scale lambda
+//
+// so the error decays like a critically damped spring instead of by a fixed fraction
+// per substep, which stays stable at any step rate below the Nyquist limit. After the
+// positions move, relax iterations solve J v = 0 with no bias, taking out the velocity
+// the bias added (it has done its work on the positions). A slack rope keeps the
+// speculative target C / h. (Restitution applies to contacts, which do not exist yet.)
+// The hertz used is at most a quarter of the substep rate (as Box2D v3 limits contacts);
+// with more substeps the soft row approaches the rigid one.
+
+#include <vector>
+
+#include "physics/solvers/Solver.h"
+
+namespace tether {
+
+template <int D>
+class SoftStepSolver final : public Solver<D> {
+ public:
+  const char* name() const override { return "soft-step"; }
+  void prepare(SolverContext<D>& context) override;
+  void iterate(SolverContext<D>& context) override;
+  int relaxIterations(const SolverSettings& settings) const override { return settings.iterations; }
+  void relax(SolverContext<D>& context) override;
+
+ private:
+  template <bool UseBias>
+  void sweep(SolverContext<D>& context);
+  std::vector<double> massScale_, impulseScale_;  // per row: soft, or 1 and 0 for a speculative row
+  std::vector<char> slack_;                       // per row: a limit not reached this substep
+};
+
+}  // namespace tether

@@ -1,0 +1,31 @@
+#pragma once
+// The course tutorial's constraint loop as written (../shared/TUTORIAL_MODE.md), so a
+// student can check their coursework against it. Per iteration, for each rod in scene
+// order, with the tutorial's PositionConstraint::UpdateConstraint:
+//
+//   constraint dt  = h / iterations          (the framework divides dt by the count)
+//   constraintMass = inverseMassA + inverseMassB      (linear only: no inertia term)
+//   bias           = -(0.01 / constraint dt) * offset,   offset = length - distance = -C
+//   lambda         = -(J v + bias) / constraintMass
+//   v_A, v_B      += M^-1 J^T lambda  (linear velocities only)
+//
+// Every iteration applies its own lambda: nothing is accumulated, clamped or warm
+// started. (A rope's lambda is clamped per iteration, so that it still cannot push.)
+// The settings' beta is ignored: the tutorial's bias factor is 0.01.
+
+#include "physics/solvers/Solver.h"
+
+namespace tether {
+
+template <int D>
+class TutorialSolver final : public Solver<D> {
+ public:
+  static constexpr double biasFactor = 0.01;
+
+  const char* name() const override { return "tutorial"; }
+  void prepare(SolverContext<D>& context) override;
+  void warmStart(SolverContext<D>& context) override;
+  void iterate(SolverContext<D>& context) override;
+};
+
+}  // namespace tether

@@ -1,0 +1,47 @@
+#include "physics/solvers/XpbdSolver.h"
+
+#include <algorithm>
+
+#include "physics/solvers/RowReport.h"
+
+namespace tether {
+
+template <int D>
+void XpbdSolver<D>::prepare(SolverContext<D>& context) {
+  // The velocity target that projects C(x + h v) to zero: b = C / h (a slack limit's
+  // speculative target is the same expression).
+  for (Row<D>& row : context.rows) row.bias = row.C / context.h;
+}
+
+template <int D>
+void XpbdSolver<D>::warmStart(SolverContext<D>& context) {
+  for (Row<D>& row : context.rows) row.lambda = 0.0;
+}
+
+template <int D>
+void XpbdSolver<D>::iterate(SolverContext<D>& context) {
+  const std::span<Body<D>> bodies = context.bodies;
+  const double h = context.h;
+  const double alphaTilde = context.settings.compliance / (h * h);
+  for (size_t i = 0; i < context.rows.size(); ++i) {
+    Row<D>& row = context.rows[i];
+    const double jv = jacobianTimesVelocity<D>(row, bodies);
+    const double K = row.effectiveMass > 0.0 ? 1.0 / row.effectiveMass : 0.0;
+    const double lambdaPosition = row.lambda * h;
+    // C(x + h v) + alpha~ lambda_pos, over (K + alpha~), in position units.
+    const double deltaPosition = -(h * (jv + row.bias) + alphaTilde * lambdaPosition) / (K + alphaTilde);
+    const double unclamped = row.lambda + deltaPosition / h;
+    const double clamped = std::clamp(unclamped, row.lower, row.upper);
+    const double deltaLambda = clamped - row.lambda;
+    row.lambda = clamped;
+    applyImpulse(row, deltaLambda, bodies);
+    if (context.trace) {
+      reportRow(context, int(i), row, jv, deltaLambda, clamped != unclamped, jacobianTimesVelocity<D>(row, bodies));
+    }
+  }
+}
+
+template class XpbdSolver<2>;
+template class XpbdSolver<3>;
+
+}  // namespace tether

@@ -71,6 +71,7 @@ add_library(tether_sandbox STATIC
   SceneDrawing.cpp
   SimulationOptions.cpp
   SnapshotCommand.cpp
+  SolverComparison.cpp
   SolverLab.cpp
   StateWriter.cpp
   TraceWriter.cpp

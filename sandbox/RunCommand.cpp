@@ -16,7 +16,9 @@
 #include "sandbox/OutputFile.h"
 #include "sandbox/SceneDrawing.h"
 #include "sandbox/StateWriter.h"
+#include "sandbox/SolverComparison.h"
 #include "sandbox/TraceWriter.h"
+#include "physics/solvers/SolverFactory.h"
 
 namespace tether::sandbox {
 
@@ -146,10 +148,23 @@ void addRunCommand(CLI::App& app, RunOptions& run) {
   command->add_option("--every", run.every, "With --frames/--video: a frame every N steps (default 1)");
   command->add_option("--video", run.video, "Write a video, .mp4 or .gif (needs ffmpeg)");
   addFrameOptions(*command, run.frame);
+  command->add_option("--compare", run.compare, "Run under each of these solvers (a,b,c or all) and print a table");
 }
 
 int runCommand(const RunOptions& options) {
   checkOptions(options);
+  if (!options.compare.empty()) {
+    if (!options.stateOut.empty() || !options.metrics.empty() || !options.trace.empty() || !options.frames.empty() ||
+        !options.video.empty()) {
+      throw CommandError("--compare prints a table only: run one solver at a time for --state-out, --metrics, "
+                         "--trace, --frames or --video");
+    }
+    const std::vector<std::string> solvers =
+        options.compare == "all" ? availableSolvers() : parseNameList(options.compare, "--compare");
+    const Scene scene = loadSceneWithOptions(options.scene, options.simulation);
+    std::cout << comparisonTable(scene.info.name, compareSolvers(options.scene, options.simulation, solvers));
+    return exitOk;
+  }
   Scene scene = loadSceneWithOptions(options.scene, options.simulation);
   return std::visit([&](auto& world) { return runWorld(world, scene.info, options); }, scene.world);
 }

@@ -20,6 +20,7 @@ struct RunOptions {
   long every = 1;      // a frame every N steps
   std::string video;   // .mp4 or .gif, through ffmpeg
   FrameOptions frame;
+  std::string compare;  // "a,b,c": run under each solver, print a table
 };
 
 void addRunCommand(CLI::App& app, RunOptions& options);

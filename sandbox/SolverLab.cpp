@@ -59,6 +59,16 @@ std::vector<float> SolverLab::lambdaByIteration(int row) const {
   return lambda;
 }
 
+std::vector<float> SolverLab::exactGapByIteration(int row) const {
+  std::vector<float> gap;
+  for (const RowIterationRecord& r : records_) {
+    if (r.row == row && std::isfinite(r.exactLambda)) {
+      gap.push_back(float(std::log10(std::max(std::abs(r.lambda - r.exactLambda), 1e-15))));
+    }
+  }
+  return gap;
+}
+
 template void SolverLab::attach<2>(World<2>&);
 template void SolverLab::attach<3>(World<3>&);
 

@@ -35,6 +35,8 @@ class SolverLab final : public TraceSink {
   std::vector<float> residualByIteration() const;
   // Per iteration of this substep: the row's accumulated lambda after it.
   std::vector<float> lambdaByIteration(int row) const;
+  // Per iteration: log10 |lambda - exact_lambda| of the row (how far from the direct answer).
+  std::vector<float> exactGapByIteration(int row) const;
 
  private:
   std::vector<int> constraintOfRow_, rowInConstraint_;

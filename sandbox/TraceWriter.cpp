@@ -40,15 +40,15 @@ TraceFilter parseTraceSteps(const std::string& text) {
   return filter;
 }
 
-std::vector<std::string> parseNameList(const std::string& text) {
+std::vector<std::string> parseNameList(const std::string& text, const std::string& option) {
   std::vector<std::string> names;
   std::stringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name.empty()) throw CommandError("--trace-constraints: expected names separated by commas, got '" + text + "'");
+    if (name.empty()) throw CommandError(option + ": expected names separated by commas, got '" + text + "'");
     names.push_back(name);
   }
-  if (names.empty()) throw CommandError("--trace-constraints: expected at least one constraint name");
+  if (names.empty()) throw CommandError(option + ": expected at least one name");
   return names;
 }
 
@@ -73,7 +73,7 @@ TraceWriter<D>::TraceWriter(std::ostream& out, const World<D>& world, const Trac
     }
   }
   out_ << "step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,lambda,lower,upper,"
-          "clamped,jv_after,phase,residual\n";
+          "clamped,jv_after,phase,residual,exact_lambda\n";
 }
 
 template <int D>
@@ -85,7 +85,7 @@ void TraceWriter<D>::record(const TracePoint& where, const RowIterationRecord& r
        << formatNumber(r.bias) << ',' << formatNumber(r.effectiveMass) << ',' << formatNumber(r.deltaLambda) << ','
        << formatNumber(r.lambda) << ',' << formatNumber(r.lower) << ',' << formatNumber(r.upper) << ','
        << (r.clamped ? 1 : 0) << ',' << formatNumber(r.jvAfter) << ',' << where.phase << ','
-       << formatNumber(std::abs(r.jvAfter + r.bias)) << '\n';
+       << formatNumber(std::abs(r.jvAfter + r.bias)) << ',' << formatNumber(r.exactLambda) << '\n';
   ++lines_;
 }
 

@@ -2,10 +2,11 @@
 // The solver trace as CSV (`run --trace FILE.csv`): one line per row per solver
 // iteration, columns
 //   step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,
-//   lambda,lower,upper,clamped,jv_after,phase,residual
+//   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda
 // where row counts from 0 within its constraint and residual = |jv_after + bias|, the
 // amount by which the row's velocity equation J v + b = 0 is still unmet (for a clamped
-// row it is not meant to be met). Filters keep big runs small: a range of steps and a
+// row it is not meant to be met), and exact_lambda is the direct solution of the same
+// rows at the start of the solve (what the iterations are heading for). Filters keep big runs small: a range of steps and a
 // set of constraint names.
 
 #include <optional>
@@ -25,8 +26,8 @@ struct TraceFilter {
 
 // "A:B", "A:" or "A" (steps count from 1). Throws CommandError.
 TraceFilter parseTraceSteps(const std::string& text);
-// "rod1,rod2". Throws CommandError for an empty name.
-std::vector<std::string> parseNameList(const std::string& text);
+// "rod1,rod2". Throws CommandError (naming the option) for an empty name.
+std::vector<std::string> parseNameList(const std::string& text, const std::string& option = "--trace-constraints");
 
 template <int D>
 class TraceWriter final : public TraceSink {

@@ -9,16 +9,21 @@ template <int D>
 void DirectSolver<D>::warmStart(SolverContext<D>& context) {
   Solver<D>::warmStart(context);
   solved_ = false;
+  fallback_ = false;
 }
 
 template <int D>
 void DirectSolver<D>::iterate(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
+  if (fallback_) {  // no exact answer this substep: iterate as Gauss-Seidel does
+    fallbackSolver_.iterate(context);
+    return;
+  }
   if (!solved_) {
     solved_ = true;
     if (!exact_.solve(context.rows, bodies, lambda_)) {
-      // K could not be factored (a degenerate scene): fall back to one Gauss-Seidel sweep.
-      GaussSeidelSolver<D>().iterate(context);
+      fallback_ = true;
+      fallbackSolver_.iterate(context);
       return;
     }
     if (context.trace) {

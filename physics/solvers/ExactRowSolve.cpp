@@ -86,6 +86,11 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
     if (!factor_) factor_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
     factor_->compute(system);
     if (factor_->info() != Eigen::Success) return false;
+    // A (nearly) zero pivot: K is singular, the rows are redundant (for example a
+    // straight chain pushed along its own line between fixed ends), and an exact
+    // answer does not exist. Say so rather than return an enormous one.
+    const Eigen::VectorXd pivots = factor_->vectorD().cwiseAbs();
+    if (pivots.minCoeff() <= 1e-8 * std::max(pivots.maxCoeff(), 1e-300)) return false;
     delta = factor_->solve(rhs);
 
     bool changed = false;

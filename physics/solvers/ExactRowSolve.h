@@ -30,7 +30,8 @@ template <int D>
 class ExactRowSolve {
  public:
   // lambda (output): the exact accumulated impulse of every row. Bodies are not changed.
-  // Returns false when K could not be factored (then lambda is the rows' own lambda).
+  // Returns false when K is singular (redundant rows: no unique exact answer) or could
+  // not be factored; lambda is then meaningless.
   bool solve(std::span<const Row<D>> rows, std::span<const Body<D>> bodies, std::vector<double>& lambda);
 
  private:

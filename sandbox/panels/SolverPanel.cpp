@@ -67,7 +67,7 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   std::vector<float> logResidual(residual.size());
   std::transform(residual.begin(), residual.end(), logResidual.begin(),
                  [](float r) { return std::log10(std::max(r, 1e-12f)); });
-  const float plotWidth = 0.5f * ImGui::GetContentRegionAvail().x - 4.0f;
+  const float plotWidth = ImGui::GetContentRegionAvail().x / 3.0f - 6.0f;
   char residualTitle[128] = "max |J v + b| by iteration (log scale)";
   if (!residual.empty()) {
     std::snprintf(residualTitle, sizeof residualTitle, "max |J v + b| by iteration (log): %.3g ... %.3g",
@@ -91,6 +91,11 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   }
   ImGui::PlotLines("##lambda", lambda.data(), int(lambda.size()), 0, lambdaTitle, FLT_MAX, FLT_MAX,
                    ImVec2(plotWidth, 70.0f));
+  ImGui::SameLine();
+  const std::vector<float> gap = selectedRow >= 0 ? lab.exactGapByIteration(selectedRow) : std::vector<float>{};
+  char gapTitle[96] = "|lambda - exact| (log)";
+  if (!gap.empty()) std::snprintf(gapTitle, sizeof gapTitle, "|lambda - exact| (log): %.2g", std::pow(10.0, double(gap.back())));
+  ImGui::PlotLines("##exact", gap.data(), int(gap.size()), 0, gapTitle, FLT_MAX, FLT_MAX, ImVec2(plotWidth, 70.0f));
 
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;

@@ -68,10 +68,10 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   std::transform(residual.begin(), residual.end(), logResidual.begin(),
                  [](float r) { return std::log10(std::max(r, 1e-12f)); });
   const float plotWidth = ImGui::GetContentRegionAvail().x / 3.0f - 6.0f;
-  char residualTitle[128] = "max |J v + b| by iteration (log scale)";
+  char residualTitle[128] = "max |J v + b| (log)";
   if (!residual.empty()) {
-    std::snprintf(residualTitle, sizeof residualTitle, "max |J v + b| by iteration (log): %.3g ... %.3g",
-                  double(residual.front()), double(residual.back()));
+    std::snprintf(residualTitle, sizeof residualTitle, "max |J v + b| (log): %.3g .. %.3g", double(residual.front()),
+                  double(residual.back()));
   }
   ImGui::PlotLines("##residual", logResidual.data(), int(logResidual.size()), 0, residualTitle, FLT_MAX, FLT_MAX,
                    ImVec2(plotWidth, 70.0f));
@@ -84,9 +84,9 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
     }
   }
   const std::vector<float> lambda = selectedRow >= 0 ? lab.lambdaByIteration(selectedRow) : std::vector<float>{};
-  char lambdaTitle[160] = "select a row: its lambda by iteration";
+  char lambdaTitle[160] = "select a row: its lambda";
   if (selectedRow >= 0) {
-    std::snprintf(lambdaTitle, sizeof lambdaTitle, "lambda of %s by iteration: %.4g", lab.constraintName(selectedRow).c_str(),
+    std::snprintf(lambdaTitle, sizeof lambdaTitle, "lambda of %s: %.4g", lab.constraintName(selectedRow).c_str(),
                   lambda.empty() ? 0.0 : double(lambda.back()));
   }
   ImGui::PlotLines("##lambda", lambda.data(), int(lambda.size()), 0, lambdaTitle, FLT_MAX, FLT_MAX,
@@ -94,7 +94,11 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   ImGui::SameLine();
   const std::vector<float> gap = selectedRow >= 0 ? lab.exactGapByIteration(selectedRow) : std::vector<float>{};
   char gapTitle[96] = "|lambda - exact| (log)";
-  if (!gap.empty()) std::snprintf(gapTitle, sizeof gapTitle, "|lambda - exact| (log): %.2g", std::pow(10.0, double(gap.back())));
+  if (!gap.empty()) {
+    std::snprintf(gapTitle, sizeof gapTitle, "|lambda - exact| (log): %.2g", std::pow(10.0, double(gap.back())));
+  } else if (!lambda.empty()) {
+    std::snprintf(gapTitle, sizeof gapTitle, "no exact lambda: K is singular");
+  }
   ImGui::PlotLines("##exact", gap.data(), int(gap.size()), 0, gapTitle, FLT_MAX, FLT_MAX, ImVec2(plotWidth, 70.0f));
 
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |

@@ -105,6 +105,10 @@ const BadScene badScenes[] = {
     {"fractional_iterations.json", "solver.iterations"},
     {"beta_out_of_range.json", "solver.beta"},
     {"warm_start_not_bool.json", "solver.warm_start"},
+    {"bad_order.json", "solver.order"},
+    {"bad_stabilisation.json", "solver.stabilisation"},
+    {"negative_compliance.json", "solver.compliance"},
+    {"relaxation_out_of_range.json", "solver.relaxation"},
     {"misspelled_field.json", "bodies[0].inverse_mas"},
     {"zero_quaternion.json", "bodies[0].orientation"},
     {"bodies_not_array.json", "bodies"},
@@ -352,6 +356,28 @@ TEST_F(Cli, SnapshotInsideAStep) {
   expectOneLineError(run("snapshot seed_rope_bridge --overlay panel --out " + out.string()), 1, "--overlay");
   expectOneLineError(run("snapshot seed_rope_bridge --highlight rod99 --out " + out.string()), 1, "'rod99'");
   EXPECT_EQ(run("snapshot seed_rope_bridge --iteration 2 --out " + out.string()).status, 2);  // needs --step
+  EXPECT_TRUE(filesInDir().empty());
+}
+
+// --compare: one table, a line per solver, in the order asked.
+TEST_F(Cli, CompareRunsEachSolverAndPrintsATable) {
+  Result r = run("run loaded_chain --time 1 --compare gauss-seidel,direct,xpbd");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const size_t gs = r.out.find("| gauss-seidel |"), direct = r.out.find("| direct |"), xpbd = r.out.find("| xpbd |");
+  ASSERT_NE(gs, std::string::npos) << r.out;
+  ASSERT_NE(direct, std::string::npos) << r.out;
+  ASSERT_NE(xpbd, std::string::npos) << r.out;
+  EXPECT_LT(gs, direct);
+  EXPECT_LT(direct, xpbd);
+  r = run("run pendulum --time 0.5 --compare all");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct", "tutorial"}) {
+    EXPECT_NE(r.out.find(std::string("| ") + solver + " |"), std::string::npos) << solver;
+  }
+  expectOneLineError(run("run pendulum --compare gauss-seidel,magic"), 1, "magic");
+  expectOneLineError(run("run pendulum --compare direct --state-out " + (dir_ / "s.json").string()), 1, "--compare");
+  expectOneLineError(run("run pendulum --relaxation 5"), 1, "--relaxation");
+  EXPECT_EQ(run("run pendulum --order sideways").status, 2);
   EXPECT_TRUE(filesInDir().empty());
 }
 

@@ -167,5 +167,79 @@ TEST(SolverFamily, EverySolverRunsEveryBuiltinSceneFinite) {
   }
 }
 
+
+// HARD_CASES 6: the long chain and the ball and chain at dt = 1/30 with 2 iterations;
+// and 10: a grid of bodies joined by point joints to their neighbours, a few pinned.
+// Every solver stays finite (whether it stays accurate is the README's table).
+TEST(SolverFamily, LargeTimeStepAndJointGridStayFinite) {
+  for (const std::string& solver : availableSolvers()) {
+    for (const char* id : {"hanging_chain", "ball_and_chain"}) {
+      Scene scene = testing::loadBuiltinScene(id);
+      World<2>& world = std::get<World<2>>(scene.world);
+      auto settings = world.settings();
+      settings.dt = 1.0 / 30.0;
+      settings.solver.type = solver;
+      settings.solver.iterations = 2;
+      world.setSettings(settings);
+      for (int i = 0; i < 150 && world.isFinite(); ++i) world.step();
+      EXPECT_TRUE(world.isFinite()) << solver << " on " << id << " at dt 1/30";
+    }
+    auto settings = settingsWith<2>({0.0, -9.81}, 1.0 / 60.0, 8);
+    settings.solver.type = solver;
+    World<2> grid(settings);
+    constexpr int side = 20;
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const bool pinned = y == side - 1 && (x == 0 || x == side - 1 || x == side / 2);
+        addBody<2>(grid, "b" + std::to_string(x) + "_" + std::to_string(y), Shape<2>::box({0.2, 0.2}),
+                   {0.5 * x, 0.5 * y}, pinned ? 0.0 : 1.0);
+      }
+    }
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const int i = y * side + x;
+        const Eigen::Vector2d p(0.5 * x, 0.5 * y);
+        auto join = [&](int j, const Eigen::Vector2d& pivot) {
+          grid.addConstraint(std::make_unique<BallSocketConstraint<2>>(
+              "j" + std::to_string(grid.constraints().size()), i, j, pivot - p,
+              pivot - grid.bodies()[size_t(j)].position));
+        };
+        if (x + 1 < side) join(i + 1, p + Eigen::Vector2d(0.25, 0.0));
+        if (y + 1 < side) join(i + side, p + Eigen::Vector2d(0.0, 0.25));
+      }
+    }
+    for (int i = 0; i < 120 && grid.isFinite(); ++i) grid.step();
+    EXPECT_TRUE(grid.isFinite()) << solver << " on the joint grid";
+  }
+}
+
+// Gauss-Seidel's order changes the path, not the answer: forward, reverse and shuffled
+// sweeps all approach the exact lambda; the shuffled order repeats exactly for a seed.
+TEST(GaussSeidelOrder, EveryOrderConvergesAndShuffledRepeats) {
+  auto finalGap = [](const std::string& order, unsigned seed) {
+    World<2> world = swingingChain(8, "gauss-seidel", 1500);
+    auto settings = world.settings();
+    settings.solver.order = order;
+    settings.solver.seed = seed;
+    world.setSettings(settings);
+    for (int i = 0; i < 5; ++i) world.step();
+    struct Sink final : TraceSink {
+      void record(const TracePoint& where, const RowIterationRecord& row) override {
+        if (where.iteration == 1500) gap = std::max(gap, std::abs(row.lambda - row.exactLambda));
+        lambdas.push_back(row.lambda);
+      }
+      double gap = 0.0;
+      std::vector<double> lambdas;
+    } sink;
+    world.setTraceSink(&sink);
+    world.step();
+    return std::make_pair(sink.gap, sink.lambdas);
+  };
+  for (const char* order : {"forward", "reverse", "shuffled"}) EXPECT_LT(finalGap(order, 7).first, 1e-9) << order;
+  EXPECT_EQ(finalGap("shuffled", 7).second, finalGap("shuffled", 7).second);
+  EXPECT_NE(finalGap("shuffled", 7).second, finalGap("shuffled", 8).second);
+  EXPECT_NE(finalGap("forward", 7).second, finalGap("reverse", 7).second);
+}
+
 }  // namespace
 }  // namespace tether

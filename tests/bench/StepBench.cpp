@@ -51,6 +51,22 @@ void hangingChainStepTraced(benchmark::State& state) {
 }
 BENCHMARK(hangingChainStepTraced)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
+// The direct solver on the same chains: sparse LDL^T of the tridiagonal K, linear in N.
+void hangingChainStepDirect(benchmark::State& state) {
+  const int links = int(state.range(0));
+  auto settings = testing::settingsWith<2>({0.0, -9.81}, 1.0 / 60.0, 1);
+  settings.solver.type = "direct";
+  World<2> world = testing::hangingChain<2>(links, 0.5, 1.0, settings);
+  for (int i = 0; i < 10; ++i) world.step();
+  for (auto _ : state) {
+    world.step();
+    benchmark::ClobberMemory();
+  }
+  state.counters["per_row"] = benchmark::Counter(double(links), benchmark::Counter::kIsIterationInvariantRate |
+                                                                     benchmark::Counter::kInvert);
+}
+BENCHMARK(hangingChainStepDirect)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
 void hangingChainStep3D(benchmark::State& state) {
   const int links = int(state.range(0));
   auto settings = testing::settingsWith<3>({0.0, -9.81, 0.0}, 1.0 / 60.0, 8);

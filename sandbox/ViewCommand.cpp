@@ -170,6 +170,9 @@ class ViewSession {
     simulation.substeps = controls_.solver.substeps;
     simulation.beta = controls_.solver.beta;
     simulation.warmStart = controls_.solver.warmStart ? "on" : "off";
+    simulation.accumulate = controls_.solver.accumulate ? "on" : "off";
+    simulation.order = controls_.solver.order;
+    simulation.stabilisation = controls_.solver.stabilisation;
     return simulation;
   }
 

@@ -61,6 +61,12 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
     c.solverChanged = true;
   }
   c.solverChanged |= ImGui::Checkbox("warm start", &c.solver.warmStart);
+  ImGui::SameLine();
+  c.solverChanged |= ImGui::Checkbox("accumulate", &c.solver.accumulate);
+  static const std::vector<std::string> orders = {"forward", "reverse", "shuffled"};
+  static const std::vector<std::string> stabilisations = {"baumgarte", "none", "position"};
+  c.solverChanged |= nameCombo("order", c.solver.order, orders);
+  c.solverChanged |= nameCombo("stabilisation", c.solver.stabilisation, stabilisations);
 
   ImGui::Separator();
   int colourBy = int(c.draw.colourBy);

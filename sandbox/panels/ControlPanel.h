@@ -1,6 +1,7 @@
 #pragma once
 // The window's control panel (Dear ImGui): play, pause, single step, restart, speed,
-// the solver settings (live: they take effect at the next step), how constraints are
+// the solver settings (solver, iterations, substeps, beta, warm start, accumulation,
+// order, stabilisation; live: they take effect at the next step), how constraints are
 // coloured and labelled, and the scene picker. It edits a ViewControls; the view
 // command acts on what changed.
 

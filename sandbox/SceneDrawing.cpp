@@ -7,12 +7,14 @@
 #include "physics/constraints/RopeConstraint.h"
 #include "physics/world/Measures.h"
 #include "sandbox/render/ColourMap.h"
+#include "sandbox/render/DisplayNumber.h"
 
 namespace tether::sandbox {
 
 namespace {
 
 using render::Colour;
+using render::displayNumber;
 using render::Mat3;
 using render::Vec3;
 
@@ -34,12 +36,6 @@ Mat3 toMatrix(double angle) {
   return r;
 }
 Mat3 toMatrix(const Eigen::Quaterniond& q) { return q.toRotationMatrix().cast<float>(); }
-
-std::string shortNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
 
 // The half size of a body along each world axis, for bounds and the scene's scale.
 template <int D>
@@ -206,7 +202,7 @@ void addForceArrow(render::DrawList& list, const World<D>& world, int selected, 
   list.frontTubes.push_back({from, to, 1.2f * scale.rod, forceColour, false});
   list.frontSpheres.push_back({to, 2.5f * scale.rod, forceColour});
   const double force = double(impulse.norm()) / world.substepLength();
-  list.labels.push_back({to, "F = " + shortNumber(force) + " N", forceColour});
+  list.labels.push_back({to, "F = " + displayNumber(force) + " N", forceColour});
 }
 
 template <int D>
@@ -221,8 +217,8 @@ std::vector<std::string> overlayLines(const World<D>& world, const DrawOptions& 
   }
   std::string solver = s.solver.type + ", " + std::to_string(s.solver.iterations) + " iterations, " +
                        std::to_string(s.solver.substeps) + (s.solver.substeps == 1 ? " substep" : " substeps") +
-                       ", beta " + shortNumber(s.solver.beta) + ", warm start " + (s.solver.warmStart ? "on" : "off");
-  return {options.sceneName, time, solver, "max |C| = " + shortNumber(constraintErrors(world).max)};
+                       ", beta " + displayNumber(s.solver.beta) + ", warm start " + (s.solver.warmStart ? "on" : "off");
+  return {options.sceneName, time, solver, "max |C| = " + displayNumber(constraintErrors(world).max)};
 }
 
 }  // namespace
@@ -290,8 +286,8 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
       const Body<D>& b = world.bodies()[size_t(constraint->bodyB())];
       Vec3 middle = 0.5f * (toVec3(a.worldPoint(constraint->anchorA())) + toVec3(b.worldPoint(constraint->anchorB())));
       if constexpr (D == 2) middle.z() = scale.frontZ;
-      list.labels.push_back({middle, constraint->name() + "  C " + shortNumber(constraint->positionError(world.bodies())) +
-                                         "  lambda " + shortNumber(impulseMagnitude(*constraint)),
+      list.labels.push_back({middle, constraint->name() + "  C " + displayNumber(constraint->positionError(world.bodies())) +
+                                         "  lambda " + displayNumber(impulseMagnitude(*constraint)),
                              labelColour});
     }
   }

@@ -81,7 +81,10 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
     for (Eigen::Index c = 0; c < n; ++c) {
       if (fixed[size_t(c)]) rhs[c] = lambda[size_t(c)] - rows[size_t(c)].lambda;
       // A row with no moving body has an empty column: pin it where it is.
-      if (system.coeff(c, c) == 0.0) system.coeffRef(c, c) = 1.0, rhs[c] = 0.0;
+      if (system.coeff(c, c) == 0.0) {
+        system.coeffRef(c, c) = 1.0;
+        rhs[c] = 0.0;
+      }
     }
     if (!factor_) factor_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
     factor_->compute(system);

@@ -146,16 +146,13 @@ void SceneRenderer::draw(const DrawList& list, const Grid& grid, const Camera& c
   glDisable(GL_BLEND);
   glEnable(GL_MULTISAMPLE);
 
-  cubeInstances_.clear();
-  fineSphereInstances_.clear();
-  coarseSphereInstances_.clear();
-  cylinderInstances_.clear();
   const auto clearInstances = [&] {
     cubeInstances_.clear();
     fineSphereInstances_.clear();
     coarseSphereInstances_.clear();
     cylinderInstances_.clear();
   };
+  clearInstances();
   // A sphere under about 10 pixels across gets the coarse mesh.
   const float pixelsPerMetreAtUnitDistance =
       float(height) / (camera.orthographic ? camera.orthoHeight : 2.0f * std::tan(0.5f * camera.fovYDegrees * 3.14159265f / 180.0f));

@@ -2,9 +2,9 @@
 
 #include <imgui.h>
 
-#include <cstdio>
 
 #include "sandbox/render/ColourMap.h"
+#include "sandbox/render/DisplayNumber.h"
 
 namespace tether::render {
 
@@ -13,12 +13,6 @@ namespace {
 ImU32 packed(const Colour& c, float alpha = 1.0f) {
   return IM_COL32(int(c.r * 255.0f + 0.5f), int(c.g * 255.0f + 0.5f), int(c.b * 255.0f + 0.5f),
                   int(c.a * alpha * 255.0f + 0.5f));
-}
-
-std::string shortNumber(float value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", double(value));
-  return text;
 }
 
 void drawLabels(ImDrawList* target, const DrawList& list, const Camera& camera, int width, int height) {
@@ -55,7 +49,7 @@ void drawLegend(ImDrawList* target, const Legend& legend, int width, int height)
   if (!legend.visible) return;
   const float lineHeight = ImGui::GetTextLineHeight();
   const float barWidth = lineHeight, barHeight = std::min(10.0f * lineHeight, 0.45f * float(height));
-  const std::string top = shortNumber(legend.maximum), bottom = shortNumber(legend.minimum);
+  const std::string top = displayNumber(legend.maximum), bottom = displayNumber(legend.minimum);
   const float textWidth = std::max({ImGui::CalcTextSize(top.c_str()).x, ImGui::CalcTextSize(bottom.c_str()).x,
                                     ImGui::CalcTextSize(legend.title.c_str()).x - barWidth - 6.0f});
   const float pad = 8.0f;

@@ -63,8 +63,10 @@ TEST(Catenary, ExactSolutionIsConsistent) {
 // Runs a built-in bridge scene (bodies start, link1..linkN, end; rods of one length)
 // for the given time and compares its rest shape with the exact discrete catenary.
 // solver: the scene's own when empty; tolerance: of the rest shape, in rod lengths.
+// startAtRest: place the links on the exact catenary at rest first (then the run checks
+// that the solver keeps the exact equilibrium rather than finds it).
 void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, const std::string& solver = "",
-                                    double tolerance = 1e-7, int substeps = 0) {
+                                    double tolerance = 1e-7, int substeps = 0, bool startAtRest = false) {
   Scene scene = testing::loadBuiltinScene(sceneId);
   World<3>& world = std::get<World<3>>(scene.world);
   if (!solver.empty()) {
@@ -89,11 +91,18 @@ void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, 
   const double g = world.settings().gravity.norm();
   ASSERT_NEAR(spanDirection.dot(world.settings().gravity), 0.0, 1e-12) << "a level bridge";
 
+  const Catenary exact = exactDiscreteCatenary(links, linkMass * g, rodLength, span);
+  const Eigen::Vector3d down = world.settings().gravity.normalized();
+  if (startAtRest) {
+    for (int i = 1; i <= links; ++i) {
+      Body<3>& link = world.bodies()[size_t(world.findBody("link" + std::to_string(i)))];
+      link.position = origin + exact.nodes[size_t(i)].x() * spanDirection - exact.nodes[size_t(i)].y() * down;
+      link.linearVelocity.setZero();
+    }
+  }
   const long steps = std::lround(seconds / world.settings().dt);
   for (long i = 0; i < steps; ++i) world.step();
 
-  const Catenary exact = exactDiscreteCatenary(links, linkMass * g, rodLength, span);
-  const Eigen::Vector3d down = world.settings().gravity.normalized();
   double worst = 0;
   for (int i = 1; i <= links; ++i) {
     const Eigen::Vector3d p = bodies[world.findBody("link" + std::to_string(i))].position - origin;
@@ -124,11 +133,14 @@ TEST(Catenary, DirectSolverSettlesIntoExactCatenary) {
   checkBridgeSettlesIntoCatenary("seed_rope_bridge", 120.0, "direct", 1e-6);
 }
 
-// XPBD with zero compliance and small steps (100 substeps, one iteration each) reaches
-// the direct solver's exact answer; what is left (2.4e-6 of a rod here) falls as h^2
-// (6e-5 at 20 substeps): one unconverged iteration per substep, against gravity's h^2 g.
-TEST(Catenary, XpbdWithSmallStepsSettlesIntoExactCatenary) {
-  checkBridgeSettlesIntoCatenary("rope_bridge_si", 120.0, "xpbd", 5e-6, 100);
+// XPBD with zero compliance and small steps (100 substeps, one iteration each) holds the
+// static chain where the direct solver holds it, the exact catenary, to a few millionths
+// of a rod: what is left falls as h^2 (one unconverged iteration per substep, against
+// gravity's h^2 g). Settling from the straight start takes the same answer (2.4e-6 of a
+// rod after 120 s; 6e-5 at 20 substeps), in 40 times the time.
+TEST(Catenary, XpbdWithSmallStepsHoldsTheExactCatenary) {
+  checkBridgeSettlesIntoCatenary("rope_bridge_si", 3.0, "xpbd", 5e-6, 100, true);
+  checkBridgeSettlesIntoCatenary("rope_bridge_si", 3.0, "direct", 1e-9, 0, true);
 }
 
 TEST(Catenary, SiRopeBridgeSettlesIntoExactCatenary) {

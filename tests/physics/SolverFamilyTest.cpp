@@ -16,6 +16,7 @@ namespace tether {
 namespace {
 
 using testing::addBody;
+using testing::advanceTo;
 using testing::settingsWith;
 
 // A chain swinging sideways: rows that disagree, so solvers have work to do.
@@ -23,12 +24,6 @@ World<2> swingingChain(int links, const std::string& solver, int iterations) {
   auto settings = settingsWith<2>({6.0, -9.81}, 1.0 / 60.0, iterations, 0.1, false);
   settings.solver.type = solver;
   return testing::hangingChain<2>(links, 0.5, 1.0, settings);
-}
-
-template <int D>
-void advanceTo(World<D>& world, StepPhase phase) {
-  do world.advancePhase();
-  while (world.phase() != phase);
 }
 
 // After the direct solver's one iteration, every row's J v + b is zero to round-off.

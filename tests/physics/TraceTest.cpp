@@ -15,6 +15,7 @@ namespace tether {
 namespace {
 
 using testing::addBody;
+using testing::advanceTo;
 using testing::settingsWith;
 
 class RecordingSink final : public TraceSink {
@@ -26,13 +27,6 @@ class RecordingSink final : public TraceSink {
   };
   std::vector<Entry> records;
 };
-
-// Runs phases until the world is about to run `phase`.
-template <int D>
-void advanceTo(World<D>& world, StepPhase phase) {
-  do world.advancePhase();
-  while (world.phase() != phase);
-}
 
 // lambda after the iterations = lambda after the warm start + the sum of the deltas.
 TEST(Trace, AccumulatedLambdaIsWarmStartPlusTheDeltas) {

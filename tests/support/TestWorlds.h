@@ -59,4 +59,11 @@ World<D> hangingChain(int links, double length, double mass, const WorldSettings
   return world;
 }
 
+// Runs phases until the world is about to run `phase`.
+template <int D>
+void advanceTo(World<D>& world, StepPhase phase) {
+  do world.advancePhase();
+  while (world.phase() != phase);
+}
+
 }  // namespace tether::testing

@@ -67,12 +67,16 @@ WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const
     if (*o.substeps < 1) throw CommandError("--substeps: expected a whole number >= 1");
     s.solver.substeps = *o.substeps;
   }
-  if (o.beta) {
-    if (!(*o.beta >= 0.0 && *o.beta <= 1.0)) {
-      throw CommandError("--beta: expected a number from 0 to 1, got " + formatNumber(*o.beta));
+  // A number option within [lo, hi], or the current value when it is not given.
+  auto checked = [](std::optional<double> value, const char* option, double lo, double hi, double current) {
+    if (!value) return current;
+    if (!(*value >= lo && *value <= hi)) {
+      throw CommandError(std::string(option) + ": expected a number from " + formatNumber(lo) + " to " +
+                         formatNumber(hi) + ", got " + formatNumber(*value));
     }
-    s.solver.beta = *o.beta;
-  }
+    return *value;
+  };
+  s.solver.beta = checked(o.beta, "--beta", 0.0, 1.0, s.solver.beta);
   if (o.warmStart) s.solver.warmStart = *o.warmStart == "on";
   if (o.stabilisation) s.solver.stabilisation = *o.stabilisation;
   if (o.positionIterations) {
@@ -82,14 +86,6 @@ WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const
   if (o.accumulate) s.solver.accumulate = *o.accumulate == "on";
   if (o.order) s.solver.order = *o.order;
   if (o.seed) s.solver.seed = *o.seed;
-  auto checked = [](std::optional<double> value, const char* option, double lo, double hi, double current) {
-    if (!value) return current;
-    if (!(*value >= lo && *value <= hi)) {
-      throw CommandError(std::string(option) + ": expected a number from " + formatNumber(lo) + " to " +
-                         formatNumber(hi) + ", got " + formatNumber(*value));
-    }
-    return *value;
-  };
   s.solver.relaxation = checked(o.relaxation, "--relaxation", 0.0, 2.0, s.solver.relaxation);
   s.solver.hertz = checked(o.hertz, "--hertz", 1e-6, 1e12, s.solver.hertz);
   s.solver.dampingRatio = checked(o.dampingRatio, "--damping-ratio", 0.0, 1e6, s.solver.dampingRatio);

@@ -21,6 +21,7 @@ void SolverLab::attach(World<D>& world) {
       rowInConstraint_.push_back(r);
     }
   }
+  latestOfRow_.assign(constraintOfRow_.size(), -1);
   world.setTraceSink(this);
 }
 
@@ -28,17 +29,18 @@ void SolverLab::record(const TracePoint& where, const RowIterationRecord& row) {
   if (where.step != where_.step || where.substep != where_.substep) {
     records_.clear();
     iterationOfRecord_.clear();
+    std::fill(latestOfRow_.begin(), latestOfRow_.end(), -1);
   }
   where_ = where;
+  latestOfRow_[size_t(row.row)] = int(records_.size());
   records_.push_back(row);
   iterationOfRecord_.push_back(where.iteration);
 }
 
+// Indexed, not searched: the panel's table asks for every row, and sorting asks again.
 const RowIterationRecord* SolverLab::latest(int row) const {
-  for (size_t i = records_.size(); i-- > 0;) {
-    if (records_[i].row == row) return &records_[i];
-  }
-  return nullptr;
+  const int index = latestOfRow_[size_t(row)];
+  return index < 0 ? nullptr : &records_[size_t(index)];
 }
 
 std::vector<float> SolverLab::residualByIteration() const {

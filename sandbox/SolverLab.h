@@ -23,9 +23,7 @@ class SolverLab final : public TraceSink {
   int rowInConstraint(int row) const { return rowInConstraint_[size_t(row)]; }
   const std::string& constraintName(int row) const { return names_[size_t(constraintOfRow_[size_t(row)])]; }
 
-  // The point of the last record (step, substep, iteration), and how many iterations of
-  // this substep have been recorded.
-  const TracePoint& where() const { return where_; }
+  // How many iterations of this substep have been recorded.
   int iterationsRecorded() const { return iterationOfRecord_.empty() ? 0 : iterationOfRecord_.back(); }
   // The last record of a row in this substep, or nullptr before its first iteration.
   const RowIterationRecord* latest(int row) const;
@@ -43,6 +41,7 @@ class SolverLab final : public TraceSink {
   std::vector<std::string> names_;
   std::vector<RowIterationRecord> records_;  // this substep, in the order they came
   std::vector<int> iterationOfRecord_;       // from 1
+  std::vector<int> latestOfRow_;             // per row: its last record in records_, or -1
   TracePoint where_{};
 };
 

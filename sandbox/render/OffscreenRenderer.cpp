@@ -24,9 +24,6 @@ OffscreenRenderer::~OffscreenRenderer() {
   scene_.reset();
 }
 
-int OffscreenRenderer::width() const { return target_->width(); }
-int OffscreenRenderer::height() const { return target_->height(); }
-
 std::string OffscreenRenderer::rendererDescription() const {
   auto text = [](GLenum name) {
     const GLubyte* value = glGetString(name);

@@ -24,8 +24,6 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
   ~OffscreenRenderer();
 
-  int width() const;
-  int height() const;
   // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
   std::string rendererDescription() const;
 

@@ -3,6 +3,7 @@
 add_library(tether_physics
   body/Shape.cpp
   constraints/BallSocketConstraint.cpp
+  constraints/HingeConstraint.cpp
   solvers/DirectSolver.cpp
   solvers/ExactRowSolve.cpp
   solvers/GaussSeidelSolver.cpp
@@ -11,6 +12,8 @@ add_library(tether_physics
   solvers/TutorialSolver.cpp
   solvers/XpbdSolver.cpp
   solvers/SolverFactory.cpp
+  collision/Collide.cpp
+  collision/ContactFinder.cpp
   world/World.cpp
   world/Measures.cpp
 )

@@ -44,7 +44,8 @@ float bodyRadius(const Body<D>& body) {
     case ShapeType::Box: return float(body.shape.halfExtents.norm());
     case ShapeType::Sphere: return float(body.shape.radius);
     case ShapeType::Capsule: return float(body.shape.radius + body.shape.halfLength);
-    case ShapeType::Point: return 0.0f;
+    case ShapeType::Point:
+    case ShapeType::Plane: return 0.0f;  // unbounded: it does not frame the scene
   }
   return 0.0f;
 }
@@ -109,6 +110,15 @@ void addBody(render::DrawList& list, const Body<D>& body, const Scale& scale) {
     case ShapeType::Point:
       list.spheres.push_back({centre, scale.point, colour});
       break;
+    case ShapeType::Plane: {
+      // A wide slab whose top face is the plane (the grid shows where it goes on).
+      const Vec3 normal = rotation * toVec3(body.shape.normal).normalized();
+      const Mat3 along = Eigen::Quaternionf::FromTwoVectors(Vec3::UnitY(), normal).toRotationMatrix();
+      const float thickness = 40.0f * scale.rod;
+      const Vec3 half(2000.0f * scale.rod, thickness, D == 2 ? 0.5f * thickness : 2000.0f * scale.rod);
+      list.boxes.push_back({centre - thickness * normal, along, half, colour});
+      return;
+    }
   }
   const float r = std::max(bodyRadius(body), scale.point);
   list.bounds.extend(centre - Vec3::Constant(r));

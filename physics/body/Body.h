@@ -68,6 +68,8 @@ struct Body {
   // A point given in the body frame, relative to the centre of mass, in world axes.
   Vec arm(const Vec& localPoint) const { return S::rotate(rotation, localPoint); }
   Vec worldPoint(const Vec& localPoint) const { return position + arm(localPoint); }
+  // The inverse: a world point in the body frame.
+  Vec localPoint(const Vec& worldPoint) const { return S::inverseRotate(rotation, Vec(worldPoint - position)); }
 };
 
 }  // namespace tether

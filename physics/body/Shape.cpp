@@ -16,7 +16,8 @@ double shapeMeasure<2>(const Shape<2>& s) {
     case ShapeType::Box: return 4.0 * s.halfExtents.x() * s.halfExtents.y();
     case ShapeType::Sphere: return pi * s.radius * s.radius;
     case ShapeType::Capsule: return 4.0 * s.radius * s.halfLength + pi * s.radius * s.radius;
-    case ShapeType::Point: return 0.0;
+    case ShapeType::Point:
+    case ShapeType::Plane: return 0.0;
   }
   return 0.0;
 }
@@ -28,7 +29,8 @@ double shapeMeasure<3>(const Shape<3>& s) {
     case ShapeType::Box: return 8.0 * s.halfExtents.prod();
     case ShapeType::Sphere: return 4.0 / 3.0 * pi * r * r * r;
     case ShapeType::Capsule: return 2.0 * s.halfLength * pi * r * r + 4.0 / 3.0 * pi * r * r * r;
-    case ShapeType::Point: return 0.0;
+    case ShapeType::Point:
+    case ShapeType::Plane: return 0.0;
   }
   return 0.0;
 }
@@ -55,7 +57,8 @@ double shapeInverseInertia<2>(const Shape<2>& s, double mass) {
                              discMass * (0.5 * r * r + l * l + 2.0 * l * 4.0 * r / (3.0 * pi));
       return inverseOrZero(inertia);
     }
-    case ShapeType::Point: return 0.0;
+    case ShapeType::Point:
+    case ShapeType::Plane: return 0.0;
   }
   return 0.0;
 }
@@ -91,7 +94,8 @@ Eigen::Vector3d shapeInverseInertia<3>(const Shape<3>& s, double mass) {
       inertia = Eigen::Vector3d(axial, transverse, transverse);
       break;
     }
-    case ShapeType::Point: break;
+    case ShapeType::Point:
+    case ShapeType::Plane: break;
   }
   return Eigen::Vector3d(inverseOrZero(inertia.x()), inverseOrZero(inertia.y()),
                          inverseOrZero(inertia.z()));

@@ -6,12 +6,14 @@
 //   sphere   radius (a circle in 2D)
 //   capsule  radius r around the segment from (-l, 0[, 0]) to (l, 0[, 0]), l = half_length
 //   point    nothing: a particle with mass but no extent and no rotation
+//   plane    the half space below the plane through the body's centre with the
+//            (body-frame) normal: static ground for contacts, no mass
 
 #include "physics/math/Space.h"
 
 namespace tether {
 
-enum class ShapeType { Box, Sphere, Capsule, Point };
+enum class ShapeType { Box, Sphere, Capsule, Point, Plane };
 
 template <int D>
 struct Shape {
@@ -21,6 +23,7 @@ struct Shape {
   Vec halfExtents = Vec::Zero();  // Box
   double radius = 0.0;            // Sphere, Capsule
   double halfLength = 0.0;        // Capsule
+  Vec normal = Vec::UnitY();      // Plane, body frame, unit
 
   static Shape box(const Vec& halfExtents) { return {ShapeType::Box, halfExtents, 0.0, 0.0}; }
   static Shape sphere(double radius) { return {ShapeType::Sphere, Vec::Zero(), radius, 0.0}; }
@@ -28,6 +31,7 @@ struct Shape {
     return {ShapeType::Capsule, Vec::Zero(), radius, halfLength};
   }
   static Shape point() { return {}; }
+  static Shape plane(const Vec& normal) { return {ShapeType::Plane, Vec::Zero(), 0.0, 0.0, normal.normalized()}; }
 };
 
 // Area in 2D, volume in 3D (m^2 or m^3): mass = density * measure.

@@ -1,5 +1,7 @@
 #include "physics/constraints/BallSocketConstraint.h"
 
+#include "physics/constraints/JointRows.h"
+
 namespace tether {
 
 template <int D>
@@ -9,18 +11,9 @@ BallSocketConstraint<D>::BallSocketConstraint(std::string name, int bodyA, int b
 
 template <int D>
 void BallSocketConstraint<D>::buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const {
-  const Body<D>& a = bodies[this->bodyA()];
-  const Body<D>& b = bodies[this->bodyB()];
-  const Vec armA = a.arm(this->anchorA());
-  const Vec armB = b.arm(this->anchorB());
-  const Vec separation = (b.position + armB) - (a.position + armA);
-  for (int k = 0; k < D; ++k) {
-    Row<D>& row = rows[k];
-    this->startRow(row);
-    row.kind = RowKind::Equality;
-    row.C = separation[k];
-    setPointJacobian(row, bodies, armA, armB, Vec(Vec::Unit(k)));
-  }
+  Row<D> blank;
+  this->startRow(blank);
+  writePointRows(bodies, blank, this->anchorA(), this->anchorB(), rows);
 }
 
 template <int D>

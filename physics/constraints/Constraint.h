@@ -5,6 +5,7 @@
 // Each constraint can also evaluate C for any poses of its bodies, so that position-level
 // solvers and tests (the Jacobian against a finite difference of C) use the same C.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -33,8 +34,13 @@ class Constraint {
   // effective mass. Bias and lambda are the solver's business.
   virtual void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const = 0;
 
-  // C of each row (rowCount() values) for the bodies' current poses.
-  virtual void evaluate(std::span<const Body<D>> bodies, double* C) const = 0;
+  // C of each row (rowCount() values) for the bodies' current poses. By default the C
+  // of the rows buildRows writes; a constraint may compute it more cheaply.
+  virtual void evaluate(std::span<const Body<D>> bodies, double* C) const {
+    std::array<Row<D>, maxRows> rows;
+    buildRows(bodies, rows.data());
+    for (int i = 0; i < rowCount(); ++i) C[i] = rows[size_t(i)].C;
+  }
 
   // The error reported to users: the Euclidean norm of C over the rows. A limit (rope)
   // overrides this to count only its violation.
@@ -51,6 +57,12 @@ class Constraint {
   int bodyB() const { return bodyB_; }
   const Vec& anchorA() const { return anchorA_; }
   const Vec& anchorB() const { return anchorB_; }
+  // Between steps only (a rope wrapping round a corner moves its anchor).
+  void setAnchorA(const Vec& anchor) { anchorA_ = anchor; }
+
+  // Bodies joined by a constraint do not collide with each other, unless it says so.
+  bool collideConnected() const { return collideConnected_; }
+  void setCollideConnected(bool collide) { collideConnected_ = collide; }
 
   // lambda of each row at the end of the last substep, for warm starting the next one.
   std::array<double, maxRows>& accumulatedImpulse() { return accumulatedImpulse_; }
@@ -60,6 +72,24 @@ class Constraint {
   const std::array<double, maxRows>& lastStepImpulse() const { return lastStepImpulse_; }
 
  protected:
+  // The error of a constraint with limit, motor or friction rows: the norm of C over its
+  // equality rows and its violated limits (a limit that holds, a motor and friction
+  // have no error).
+  double errorOfRows(std::span<const Body<D>> bodies) const {
+    std::array<Row<D>, maxRows> rows;
+    buildRows(bodies, rows.data());
+    double sum = 0.0;
+    for (int i = 0; i < rowCount(); ++i) {
+      const Row<D>& row = rows[size_t(i)];
+      double C = row.C;
+      if (row.kind == RowKind::AtMostZero) C = std::max(C, 0.0);
+      if (row.kind == RowKind::AtLeastZero) C = std::min(C, 0.0);
+      if (row.kind == RowKind::Motor || row.frictionNormalOffset != 0) C = 0.0;
+      sum += C * C;
+    }
+    return std::sqrt(sum);
+  }
+
   // Fills the part of a row every constraint shares.
   void startRow(Row<D>& row) const {
     row = Row<D>{};
@@ -73,6 +103,7 @@ class Constraint {
   int bodyB_;
   Vec anchorA_;
   Vec anchorB_;
+  bool collideConnected_ = false;
   std::array<double, maxRows> accumulatedImpulse_{};
   std::array<double, maxRows> lastStepImpulse_{};
 };

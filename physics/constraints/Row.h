@@ -15,6 +15,7 @@
 // multiply-adds, with no inertia look-ups in the solver's inner loop.
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <span>
 
@@ -25,7 +26,8 @@ namespace tether {
 // What C must satisfy: an equality (rods, joints), C <= 0 (a rope is never longer than
 // its length: its lambda only pulls, lambda <= 0), or C >= 0 (a contact never
 // penetrates: its lambda only pushes, lambda >= 0).
-enum class RowKind { Equality, AtMostZero, AtLeastZero };
+// A motor row has no C: it drives J v to a target speed with a bounded impulse.
+enum class RowKind { Equality, AtMostZero, AtLeastZero, Motor };
 
 template <int D>
 struct Row {
@@ -55,7 +57,38 @@ struct Row {
   double upper = std::numeric_limits<double>::infinity();
   double effectiveMass = 0.0;
   double lambda = 0.0;
+
+  // Rows that carry their own velocity target (set per substep by RowTargets.h, after
+  // the solver's own bias, so that they mean the same under every solver):
+  double softness = 0.0;      // gamma in J v + b + gamma lambda = 0 (springs; 0: rigid)
+  double hertz = 0.0;         // a spring row's stiffness and damping, turned into
+  double dampingRatio = 0.0;  //   softness and bias for the substep
+  double targetSpeed = 0.0;   // Motor rows: J v driven to this speed
+  double bounce = 0.0;        // contact normals: separating speed wanted (restitution)
+  bool keepsBias = false;     // the bias is a target, not a position correction
+  // Friction rows: |lambda| <= friction * lambda of the contact's normal row, which is
+  // frictionNormalOffset rows before this one (0: not a friction row).
+  int frictionNormalOffset = 0;
+  double friction = 0.0;
 };
+
+// The quantity every iterative solver drives to zero, J v + b + gamma lambda; the row's
+// solve is delta lambda = -effectiveMass * rowVelocityError(row, jv).
+template <int D>
+double rowVelocityError(const Row<D>& row, double jv) {
+  return jv + row.bias + row.softness * row.lambda;
+}
+
+// A friction row's bounds follow its contact's normal impulse (Coulomb's cone, one
+// direction at a time): -mu lambda_n <= lambda_t <= mu lambda_n.
+template <int D>
+void limitFriction(std::span<Row<D>> rows, size_t i) {
+  Row<D>& row = rows[i];
+  if (row.frictionNormalOffset == 0) return;
+  const double limit = row.friction * rows[size_t(std::ptrdiff_t(i) + row.frictionNormalOffset)].lambda;
+  row.lower = -limit;
+  row.upper = limit;
+}
 
 // J v for the bodies' current velocities.
 template <int D>
@@ -72,7 +105,7 @@ double jacobianTimesVelocity(const Row<D>& row, std::span<const Body<D>> bodies)
 // the solver would push it further past that bound.
 template <int D>
 double rowResidual(const Row<D>& row, std::span<const Body<D>> bodies) {
-  const double r = jacobianTimesVelocity(row, bodies) + row.bias;
+  const double r = rowVelocityError(row, jacobianTimesVelocity(row, bodies));
   // The solver's next delta lambda is -effectiveMass r.
   if (row.lambda >= row.upper && r < 0.0) return 0.0;
   if (row.lambda <= row.lower && r > 0.0) return 0.0;

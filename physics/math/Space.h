@@ -46,6 +46,7 @@ struct Space<2> {
     const double c = std::cos(angle), s = std::sin(angle);
     return Vec(c * v.x() - s * v.y(), s * v.x() + c * v.y());
   }
+  static Vec inverseRotate(Rotation angle, const Vec& v) { return rotate(-angle, v); }
 
   // Rotation after turning with constant angular velocity w for time h.
   static Rotation integrate(Rotation angle, Angular w, double h) { return angle + w * h; }
@@ -81,6 +82,7 @@ struct Space<3> {
   static double dot(const Angular& a, const Angular& b) { return a.dot(b); }
 
   static Vec rotate(const Rotation& q, const Vec& v) { return q * v; }
+  static Vec inverseRotate(const Rotation& q, const Vec& v) { return q.conjugate() * v; }
 
   // Rotation after turning with constant (world) angular velocity w for time h:
   // q' = exp(h w / 2) q, the exact rotation by |w| h about w / |w|, then renormalised

@@ -8,7 +8,12 @@
 
 #include "physics/constraints/BallSocketConstraint.h"
 #include "physics/constraints/DistanceConstraint.h"
+#include "physics/constraints/HingeConstraint.h"
+#include "physics/constraints/OrientationConstraint.h"
+#include "physics/constraints/PrismaticConstraint.h"
 #include "physics/constraints/RopeConstraint.h"
+#include "physics/constraints/SpringConstraint.h"
+#include "physics/constraints/WeldConstraint.h"
 #include "physics/scene/ChainGenerator.h"
 #include "physics/scene/JsonFields.h"
 #include "physics/solvers/SolverFactory.h"
@@ -57,11 +62,12 @@ std::string jsonErrorReason(const json::exception& e) {
 
 // Constraint types the scene format names that later work will bring.
 const std::vector<std::string>& plannedConstraintTypes() {
-  static const std::vector<std::string> types = {"hinge", "weld", "spring"};
+  static const std::vector<std::string> types = {};
   return types;
 }
 const std::vector<std::string>& constraintTypes() {
-  static const std::vector<std::string> types = {"distance", "rope", "ball_socket"};
+  static const std::vector<std::string> types = {"distance", "rope", "ball_socket", "hinge", "weld",
+                                                 "spring", "orientation", "prismatic"};
   return types;
 }
 
@@ -107,6 +113,7 @@ class SceneBuilder {
     WorldSettings<D> settings;
     settings.gravity = root_.vector<D>("gravity").value_or(Vec(-9.81 * Vec::Unit(1)));
     settings.dt = root_.positive("dt").value_or(1.0 / 60.0);
+    settings.contacts = root_.boolean("contacts").value_or(false);
     if (const json* solverValue = root_.find("solver")) {
       JsonFields solver(*solverValue, file(), "solver");
       SolverSettings& s = settings.solver;
@@ -181,9 +188,13 @@ class SceneBuilder {
       result = Shape<D>::capsule(radius, requirePositive("half_length"));
     } else if (type == "point") {
       result = Shape<D>::point();
+    } else if (type == "plane") {
+      const Vec normal = shape.vector<D>("normal").value_or(Vec(Vec::UnitY()));
+      if (!(normal.norm() > 1e-12)) shape.fail("normal", "a direction: " + std::to_string(D) + " numbers, not all 0");
+      result = Shape<D>::plane(normal);
     } else {
       const json* given = shape.find("type");
-      shape.failValue("type", "one of box, sphere, circle, capsule, point", given ? *given : json());
+      shape.failValue("type", "one of box, sphere, circle, capsule, point, plane", given ? *given : json());
     }
     shape.rejectUnknownFields();
     return result;
@@ -254,6 +265,9 @@ class SceneBuilder {
     body.restitution = fields.inRange("restitution", 0.0, 1.0).value_or(body.restitution);
     body.collides = fields.boolean("collides").value_or(body.collides);
     readMass(fields, body);  // after rotation: the world inertia depends on it
+    if (body.shape.type == ShapeType::Plane && !body.isStatic()) {
+      fields.fail("shape", "a plane is unbounded static ground; expected \"static\": true");
+    }
     fields.rejectUnknownFields();
     world.addBody(std::move(body));
   }
@@ -325,11 +339,20 @@ class SceneBuilder {
       fields.fail("", "joins two static bodies ('" + bodyA.name + "', '" + bodyB.name +
                           "'): nothing can move");
     }
-    fields.boolean("collide_connected");  // read (for contacts); no collision yet
+    const bool collideConnected = fields.boolean("collide_connected").value_or(false);
 
+    // Joints that hold a point: without pivot or anchors, hinge, weld and prismatic
+    // joints hold B's centre (a ball-and-socket, as in the tutorial, both centres).
+    const bool takesPivot = type == "ball_socket" || type == "hinge" || type == "weld" || type == "prismatic";
     Vec anchorA = S::zeroVec(), anchorB = S::zeroVec();
+    if (type != "ball_socket" && takesPivot && !fields.has("anchor_a") && !fields.has("anchor_b")) {
+      anchorA = S::rotate(inverse(bodyA.rotation), bodyB.position - bodyA.position);
+    }
+    if (type == "orientation" && (fields.has("anchor_a") || fields.has("anchor_b"))) {
+      fields.fail(fields.has("anchor_a") ? "anchor_a" : "anchor_b", "an orientation constraint has no anchors");
+    }
     if (auto pivot = fields.vector<D>("pivot")) {
-      if (type != "ball_socket") fields.fail("pivot", "only ball_socket takes a pivot");
+      if (!takesPivot) fields.fail("pivot", "only ball_socket, hinge, weld and prismatic take a pivot");
       if (fields.has("anchor_a") || fields.has("anchor_b")) {
         fields.fail("pivot", "give either pivot or anchor_a / anchor_b, not both");
       }
@@ -337,8 +360,8 @@ class SceneBuilder {
       anchorA = S::rotate(inverse(bodyA.rotation), *pivot - bodyA.position);
       anchorB = S::rotate(inverse(bodyB.rotation), *pivot - bodyB.position);
     } else {
-      anchorA = fields.vector<D>("anchor_a").value_or(S::zeroVec());
-      anchorB = fields.vector<D>("anchor_b").value_or(S::zeroVec());
+      anchorA = fields.vector<D>("anchor_a").value_or(anchorA);
+      anchorB = fields.vector<D>("anchor_b").value_or(anchorB);
     }
     const double initialLength = (bodyB.worldPoint(anchorB) - bodyA.worldPoint(anchorA)).norm();
     auto lengthField = [&](const char* key) {
@@ -356,11 +379,73 @@ class SceneBuilder {
     } else if (type == "rope") {
       constraint = std::make_unique<RopeConstraint<D>>(name, a, b, anchorA, anchorB,
                                                        lengthField("max_length"));
+    } else if (type == "spring") {
+      const auto hertz = fields.positive("hertz");
+      if (!hertz) fields.fail("hertz", "missing; expected the spring's frequency, a positive number of hertz");
+      constraint = std::make_unique<SpringConstraint<D>>(name, a, b, anchorA, anchorB, lengthField("length"), *hertz,
+                                                         fields.nonNegative("damping_ratio").value_or(0.0));
+    } else if (type == "hinge") {
+      if (D == 2 && fields.has("axis")) fields.fail("axis", "a 2D hinge turns about z; give no axis");
+      const Vec axis = readAxis(fields, "axis", Vec(Vec::Unit(D - 1)), D == 3);
+      const Vec axisA = S::rotate(inverse(bodyA.rotation), axis);
+      constraint = std::make_unique<HingeConstraint<D>>(name, world.bodies(), a, b, anchorA, anchorB, axisA,
+                                                        readDrive(fields, "angle", "torque"));
+    } else if (type == "prismatic") {
+      const Vec axis = readAxis(fields, "axis", Vec(Vec::Unit(1)), true);
+      const Vec axisA = S::rotate(inverse(bodyA.rotation), axis);
+      constraint = std::make_unique<PrismaticConstraint<D>>(name, world.bodies(), a, b, anchorA, anchorB, axisA,
+                                                            readDrive(fields, "translation", "force"));
+    } else if (type == "weld") {
+      constraint = std::make_unique<WeldConstraint<D>>(name, world.bodies(), a, b, anchorA, anchorB);
+    } else if (type == "orientation") {
+      const double hertz = fields.nonNegative("hertz").value_or(0.0);
+      constraint = std::make_unique<OrientationConstraint<D>>(name, world.bodies(), a, b, hertz,
+                                                              fields.nonNegative("damping_ratio").value_or(0.0));
     } else {
       constraint = std::make_unique<BallSocketConstraint<D>>(name, a, b, anchorA, anchorB);
     }
+    constraint->setCollideConnected(collideConnected);
     fields.rejectUnknownFields();
     world.addConstraint(std::move(constraint));
+  }
+
+  // A world direction (normalised). Required where there is no sensible default.
+  Vec readAxis(JsonFields& fields, const char* key, const Vec& fallback, bool wanted) {
+    const auto axis = fields.vector<D>(key);
+    if (!axis) {
+      if (wanted && D == 3) fields.fail(key, "missing; expected a direction of 3 numbers");
+      return fallback;
+    }
+    if (!(axis->norm() > 1e-12)) fields.failValue(key, "a direction: numbers not all 0", *fields.find(key));
+    return axis->normalized();
+  }
+
+  // lower_<what> / upper_<what> (both or neither, lower <= upper), motor_speed and
+  // max_motor_<load> (the motor is on when max_motor_<load> is given).
+  AxisDrive<D> readDrive(JsonFields& fields, const std::string& what, const std::string& load) {
+    AxisDrive<D> drive;
+    const std::string lowerKey = "lower_" + what, upperKey = "upper_" + what;
+    const auto lower = fields.number(lowerKey.c_str());
+    const auto upper = fields.number(upperKey.c_str());
+    if (lower.has_value() != upper.has_value()) {
+      fields.fail(lower ? upperKey.c_str() : lowerKey.c_str(), "missing; limits come as a pair " + lowerKey + " <= " + upperKey);
+    }
+    if (lower) {
+      if (*lower > *upper) fields.fail(upperKey.c_str(), "must be at least " + lowerKey);
+      drive.limited = true;
+      drive.lower = *lower;
+      drive.upper = *upper;
+    }
+    const std::string maxKey = "max_motor_" + load;
+    const auto speed = fields.number("motor_speed");
+    const auto maxLoad = fields.nonNegative(maxKey.c_str());
+    if (speed && !maxLoad) fields.fail(maxKey.c_str(), "missing; a motor needs a maximum " + load + " (non-negative)");
+    if (maxLoad) {
+      drive.motor = true;
+      drive.speed = speed.value_or(0.0);
+      drive.maxForce = *maxLoad;
+    }
+    return drive;
   }
 
   static double inverse(double angle) { return -angle; }

@@ -26,6 +26,8 @@ inline double baumgarteBias(RowKind kind, double C, double beta, double slop, do
       return C < 0.0 ? C / h : beta / h * std::max(C - slop, 0.0);
     case RowKind::AtLeastZero:  // C >= 0 wanted
       return C > 0.0 ? C / h : beta / h * std::min(C + slop, 0.0);
+    case RowKind::Motor:  // a speed target, set with the row's own (RowTargets.h)
+      return 0.0;
   }
   return 0.0;
 }

@@ -42,6 +42,10 @@ void ExactRowSolve<D>::assemble(std::span<const Row<D>> rows, std::span<const Bo
       }
     }
   }
+  // A soft row (spring): J v + b + gamma lambda = 0 puts gamma on K's diagonal.
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].softness != 0.0) triplets_.emplace_back(int(r), int(r), rows[r].softness);
+  }
   K_.resize(Eigen::Index(rows.size()), Eigen::Index(rows.size()));
   K_.setFromTriplets(triplets_.begin(), triplets_.end());  // duplicates (two shared bodies) are summed
 }
@@ -57,13 +61,27 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
   // r = J v + b for every row, from the velocities as they are now.
   Eigen::VectorXd residual(n);
   for (Eigen::Index r = 0; r < n; ++r) {
-    residual[r] = jacobianTimesVelocity<D>(rows[size_t(r)], bodies) + rows[size_t(r)].bias;
+    residual[r] = rowVelocityError(rows[size_t(r)], jacobianTimesVelocity<D>(rows[size_t(r)], bodies));
+  }
+  std::vector<double> lower(rows.size()), upper(rows.size());
+  for (size_t r = 0; r < rows.size(); ++r) {
+    lower[r] = rows[r].lower;
+    upper[r] = rows[r].upper;
   }
 
   // Active set: free rows are solved, fixed rows sit at a bound.
   std::vector<char> fixed(rows.size(), 0);
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
   for (int round = 0; round <= 2 * int(n) + 2; ++round) {
+    // Friction bounds follow the normal impulses of the last round (a fixed point: the
+    // friction cone is not a box, so this is the one place the exact solve iterates).
+    for (size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r].frictionNormalOffset == 0) continue;
+      const double limit = rows[r].friction * std::max(lambda[size_t(std::ptrdiff_t(r) + rows[r].frictionNormalOffset)], 0.0);
+      lower[r] = -limit;
+      upper[r] = limit;
+      if (fixed[r]) lambda[r] = std::clamp(lambda[r], lower[r], upper[r]);
+    }
     // K_FF delta_F = -(r_F + K_FB delta_B): the fixed rows enter as known impulses,
     // and each fixed row is an identity row of the system.
     Eigen::SparseMatrix<double> system = K_;
@@ -102,9 +120,9 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
       const Row<D>& row = rows[r];
       const double value = row.lambda + delta[Eigen::Index(r)];
       if (!fixed[r]) {
-        if (value > row.upper || value < row.lower) {
+        if (value > upper[r] || value < lower[r]) {
           fixed[r] = 1;
-          lambda[r] = std::clamp(value, row.lower, row.upper);
+          lambda[r] = std::clamp(value, lower[r], upper[r]);
           changed = true;
         } else {
           lambda[r] = value;
@@ -112,7 +130,7 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
       } else {
         // At the upper bound the row wants more (J v + b < 0); at the lower, less. Free it
         // when the velocity says otherwise.
-        const bool atUpper = lambda[r] >= row.upper;
+        const bool atUpper = lambda[r] >= upper[r];
         if ((atUpper && after[Eigen::Index(r)] > 1e-12) || (!atUpper && after[Eigen::Index(r)] < -1e-12)) {
           fixed[r] = 0;
           changed = true;

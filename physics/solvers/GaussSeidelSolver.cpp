@@ -19,14 +19,15 @@ void sweep(SolverContext<D>& context, const std::vector<int>& order) {
   const size_t count = context.rows.size();
   for (size_t k = 0; k < count; ++k) {
     const size_t i = order.empty() ? k : size_t(order[k]);
+    limitFriction(context.rows, i);
     Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, bodies);
     double unclamped, clamped;
     if (accumulate) {
-      unclamped = row.lambda - row.effectiveMass * (jv + row.bias);
+      unclamped = row.lambda - row.effectiveMass * rowVelocityError(row, jv);
       clamped = std::clamp(unclamped, row.lower, row.upper);
     } else {  // clamp the increment alone, as if this iteration were the first
-      unclamped = -row.effectiveMass * (jv + row.bias);
+      unclamped = -row.effectiveMass * rowVelocityError(row, jv);
       clamped = std::clamp(unclamped, row.lower, row.upper);
       unclamped += row.lambda;
       clamped += row.lambda;

@@ -13,8 +13,9 @@ void JacobiSolver<D>::iterate(SolverContext<D>& context) {
   jv_.resize(context.rows.size());
   for (size_t i = 0; i < context.rows.size(); ++i) jv_[i] = jacobianTimesVelocity<D>(context.rows[i], bodies);
   for (size_t i = 0; i < context.rows.size(); ++i) {
+    limitFriction(context.rows, i);
     Row<D>& row = context.rows[i];
-    const double unclamped = row.lambda - omega * row.effectiveMass * (jv_[i] + row.bias);
+    const double unclamped = row.lambda - omega * row.effectiveMass * rowVelocityError(row, jv_[i]);
     const double clamped = std::clamp(unclamped, row.lower, row.upper);
     const double deltaLambda = clamped - row.lambda;
     row.lambda = clamped;

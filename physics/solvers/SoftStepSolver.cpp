@@ -24,7 +24,10 @@ void SoftStepSolver<D>::prepare(SolverContext<D>& context) {
     Row<D>& row = context.rows[i];
     const bool slack = (row.kind == RowKind::AtMostZero && row.C < 0.0) || (row.kind == RowKind::AtLeastZero && row.C > 0.0);
     slack_[i] = slack;
-    if (slack) {  // speculative: close the gap within the substep, no more
+    if (row.kind == RowKind::Motor || row.hertz > 0.0) {  // their own target (RowTargets.h)
+      massScale_[i] = 1.0;
+      impulseScale_[i] = 0.0;
+    } else if (slack) {  // speculative: close the gap within the substep, no more
       row.bias = row.C / h;
       massScale_[i] = 1.0;
       impulseScale_[i] = 0.0;
@@ -41,14 +44,19 @@ template <bool UseBias>
 void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
   for (size_t i = 0; i < context.rows.size(); ++i) {
+    limitFriction(context.rows, i);
     Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, bodies);
     double delta;
     if constexpr (UseBias) {
-      delta = -row.effectiveMass * massScale_[i] * (jv + row.bias) - impulseScale_[i] * row.lambda;
+      delta = -row.effectiveMass * massScale_[i] * rowVelocityError(row, jv) - impulseScale_[i] * row.lambda;
+    } else if (slack_[i] || row.keepsBias) {
+      // Relax keeps the targets that are not position corrections: a slack rope may not
+      // pull its bodies past slack, a motor keeps its speed, a spring its force, a
+      // bouncing contact its bounce.
+      delta = -row.effectiveMass * rowVelocityError(row, jv);
     } else {
-      // Relax: rigid and unbiased; a slack rope still may not pull its bodies past slack.
-      delta = -row.effectiveMass * (jv + (slack_[i] ? row.bias : 0.0));
+      delta = -row.effectiveMass * jv;  // rigid and unbiased
     }
     const double unclamped = row.lambda + delta;
     const double clamped = std::clamp(unclamped, row.lower, row.upper);

@@ -24,12 +24,17 @@ void XpbdSolver<D>::iterate(SolverContext<D>& context) {
   const double h = context.h;
   const double alphaTilde = context.settings.compliance / (h * h);
   for (size_t i = 0; i < context.rows.size(); ++i) {
+    limitFriction(context.rows, i);
     Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, bodies);
+    // 1 / effectiveMass is K + gamma for a spring row (RowTargets.h), K otherwise.
     const double K = row.effectiveMass > 0.0 ? 1.0 / row.effectiveMass : 0.0;
-    const double lambdaPosition = row.lambda * h;
-    // C(x + h v) + alpha~ lambda_pos, over (K + alpha~), in position units.
-    const double deltaPosition = -(h * (jv + row.bias) + alphaTilde * lambdaPosition) / (K + alphaTilde);
+    // The scene's compliance softens the position rows; motors, springs and bounces keep
+    // their own targets.
+    const double alpha = row.keepsBias ? 0.0 : alphaTilde;
+    // C(x + h v) + alpha~ lambda_pos, over (K + alpha~), in position units; divided by h
+    // this is delta lambda = -(J v + b + (gamma + alpha~) lambda) / (K + alpha~).
+    const double deltaPosition = -(h * rowVelocityError(row, jv) + alpha * row.lambda * h) / (K + alpha);
     const double unclamped = row.lambda + deltaPosition / h;
     const double clamped = std::clamp(unclamped, row.lower, row.upper);
     const double deltaLambda = clamped - row.lambda;

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 
 #include "physics/body/Gyroscopic.h"
+#include "physics/solvers/RowTargets.h"
 #include "physics/solvers/SolverFactory.h"
 
 namespace tether {
@@ -51,9 +53,30 @@ template <int D>
 Constraint<D>& World<D>::addConstraint(std::unique_ptr<Constraint<D>> constraint) {
   // The rows of the step under way were laid out for the constraints it started with.
   if (!atStepStart()) throw std::logic_error("constraints can only be added between steps");
+  if (!constraint->collideConnected()) joinedPairs_.insert(bodyPairKey(constraint->bodyA(), constraint->bodyB()));
   constraints_.push_back(std::move(constraint));
   rowsLaidOut_ = false;
   return *constraints_.back();
+}
+
+template <int D>
+Controller<D>& World<D>::addController(std::unique_ptr<Controller<D>> controller) {
+  controllers_.push_back(std::move(controller));
+  return *controllers_.back();
+}
+
+template <int D>
+const Constraint<D>& World<D>::constraintOfRow(int r, int* rowInConstraint) const {
+  if (r >= jointRows_) {
+    const int k = r - jointRows_;
+    if (rowInConstraint) *rowInConstraint = k % D;
+    return *contacts_[size_t(k / D)];
+  }
+  // The last constraint whose first row is at or before r.
+  const auto next = std::upper_bound(rowOffsets_.begin(), rowOffsets_.end(), r);
+  const size_t c = size_t(next - rowOffsets_.begin()) - 1;
+  if (rowInConstraint) *rowInConstraint = r - rowOffsets_[c];
+  return *constraints_[c];
 }
 
 template <int D>
@@ -115,7 +138,11 @@ template <int D>
 void World<D>::advancePhase() {
   switch (phase_) {
     case StepPhase::IntegrateVelocities:
-      if (substep_ == 0) applyPendingSettings();
+      if (substep_ == 0) {
+        applyPendingSettings();
+        for (const auto& controller : controllers_) controller->beforeStep(*this);
+        updateContacts();
+      }
       integrateVelocities(substepLength());
       phase_ = StepPhase::BuildRows;
       break;
@@ -195,11 +222,13 @@ void World<D>::projectPositions() {
   constexpr double positionBeta = 0.2;    // b2_baumgarte in Box2D 2.4
   constexpr double maxCorrection = 0.2;   // b2_maxLinearCorrection, metres
   std::array<Row<D>, Constraint<D>::maxRows> rows;
-  for (const auto& constraint : constraints_) {
-    constraint->buildRows(bodies_, rows.data());
-    for (int j = 0; j < constraint->rowCount(); ++j) {
+  auto project = [&](const Constraint<D>& constraint) {
+    constraint.buildRows(bodies_, rows.data());
+    for (int j = 0; j < constraint.rowCount(); ++j) {
       const Row<D>& row = rows[size_t(j)];
       if ((row.kind == RowKind::AtMostZero && row.C <= 0.0) || (row.kind == RowKind::AtLeastZero && row.C >= 0.0)) continue;
+      // Motors, springs and friction have no position error to remove.
+      if (row.kind == RowKind::Motor || row.hertz > 0.0 || row.frictionNormalOffset != 0) continue;
       const double C = std::clamp(row.C, -maxCorrection, maxCorrection);
       const double delta = -row.effectiveMass * positionBeta * C;
       for (const auto& [index, linear, angular] :
@@ -213,7 +242,9 @@ void World<D>::projectPositions() {
         }
       }
     }
-  }
+  };
+  for (const auto& constraint : constraints_) project(*constraint);
+  for (const auto& contact : contacts_) project(*contact);
 }
 
 template <int D>
@@ -251,24 +282,54 @@ void World<D>::layOutRows() {
     rowOffsets_[i] = total;
     total += constraints_[i]->rowCount();
   }
-  rows_.resize(size_t(total));
+  jointRows_ = total;
+  rows_.resize(size_t(total) + contacts_.size() * size_t(D));
   rowsLaidOut_ = true;
+}
+
+// Collision detection at the start of the step: the contacts of the last step are
+// replaced by the ones found now. A contact found again (the same bodies and feature)
+// starts from the impulse it ended the last step with (warm starting).
+template <int D>
+void World<D>::updateContacts() {
+  if (!settings_.contacts) {
+    if (!contacts_.empty()) rowsLaidOut_ = false;
+    contacts_.clear();
+    return;
+  }
+  contactFinder_.find(bodies_, joinedPairs_, settings_.dt, contactPoints_);
+  std::map<std::tuple<int, int, int>, const ContactConstraint<D>*> previous;
+  for (const auto& old : contacts_) previous.emplace(std::tuple{old->bodyA(), old->bodyB(), old->feature()}, old.get());
+  std::vector<std::unique_ptr<ContactConstraint<D>>> found;
+  for (const ContactPoint<D>& point : contactPoints_) {
+    const Body<D>& a = bodies_[size_t(point.bodyA)];
+    const Body<D>& b = bodies_[size_t(point.bodyB)];
+    auto contact = std::make_unique<ContactConstraint<D>>(
+        "contact " + a.name + "/" + b.name + (point.feature ? "#" + std::to_string(point.feature) : ""), point, a, b,
+        std::sqrt(a.friction * b.friction), std::max(a.restitution, b.restitution));
+    const auto old = previous.find(std::tuple{point.bodyA, point.bodyB, point.feature});
+    if (old != previous.end()) contact->accumulatedImpulse() = old->second->accumulatedImpulse();
+    found.push_back(std::move(contact));
+  }
+  if (!found.empty() || !contacts_.empty()) rowsLaidOut_ = false;
+  contacts_.swap(found);
 }
 
 template <int D>
 void World<D>::buildRows(double h) {
   if (!rowsLaidOut_) layOutRows();
   const bool warm = settings_.solver.warmStart;
-  for (size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint<D>& constraint = *constraints_[i];
-    Row<D>* rows = rows_.data() + rowOffsets_[i];
+  auto build = [&](const Constraint<D>& constraint, Row<D>* rows) {
     constraint.buildRows(bodies_, rows);
     for (int j = 0; j < constraint.rowCount(); ++j) {
       rows[j].lambda = warm ? constraint.accumulatedImpulse()[j] : 0.0;
     }
-  }
+  };
+  for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
+  for (size_t k = 0; k < contacts_.size(); ++k) build(*contacts_[k], rows_.data() + jointRows_ + int(k) * D);
   auto context = solverContext(h);
   solver_->prepare(context);
+  applyRowTargets<D>(rows_, h);
 }
 
 // x += h v;  rotation turned by h w (semi-implicit Euler: the new velocity moves the pose).
@@ -286,15 +347,15 @@ void World<D>::integratePositions(double h) {
 
 template <int D>
 void World<D>::storeImpulses() {
-  for (size_t i = 0; i < constraints_.size(); ++i) {
-    Constraint<D>& constraint = *constraints_[i];
-    const Row<D>* rows = rows_.data() + rowOffsets_[i];
+  auto store = [&](Constraint<D>& constraint, const Row<D>* rows) {
     for (int j = 0; j < constraint.rowCount(); ++j) {
       constraint.accumulatedImpulse()[j] = rows[j].lambda;
       const double before = substep_ == 0 ? 0.0 : constraint.lastStepImpulse()[j];
       constraint.lastStepImpulse()[j] = before + rows[j].lambda;
     }
-  }
+  };
+  for (size_t i = 0; i < constraints_.size(); ++i) store(*constraints_[i], rows_.data() + rowOffsets_[i]);
+  for (size_t k = 0; k < contacts_.size(); ++k) store(*contacts_[k], rows_.data() + jointRows_ + int(k) * D);
 }
 
 template <int D>

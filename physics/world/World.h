@@ -10,11 +10,16 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "physics/body/Body.h"
+#include "physics/collision/ContactConstraint.h"
+#include "physics/collision/ContactFinder.h"
 #include "physics/constraints/Constraint.h"
+#include "physics/world/Controller.h"
 #include "physics/solvers/ExactRowSolve.h"
 #include "physics/solvers/Solver.h"
 #include "physics/world/StepPhase.h"
@@ -26,6 +31,9 @@ struct WorldSettings {
   typename Space<D>::Vec gravity = Space<D>::zeroVec();
   double dt = 1.0 / 60.0;
   SolverSettings solver;
+  // Collision detection (contacts as constraints) at the start of every step. Off, a
+  // world runs no collision detection at all.
+  bool contacts = false;
 };
 
 template <int D>
@@ -46,6 +54,15 @@ class World {
   std::span<Body<D>> bodies() { return bodies_; }
   std::span<const Body<D>> bodies() const { return bodies_; }
   std::span<const std::unique_ptr<Constraint<D>>> constraints() const { return constraints_; }
+  // The contacts of the current step, made by collision detection as the step starts;
+  // their rows follow the constraints' rows.
+  std::span<const std::unique_ptr<ContactConstraint<D>>> contacts() const { return contacts_; }
+  // The constraint (joint or contact) that owns row r of rows(), and the row's index in it.
+  const Constraint<D>& constraintOfRow(int r, int* rowInConstraint = nullptr) const;
+
+  // Runs at the start of every step (see Controller.h); the world owns it.
+  Controller<D>& addController(std::unique_ptr<Controller<D>> controller);
+  std::span<const std::unique_ptr<Controller<D>>> controllers() const { return controllers_; }
   // -1 when there is no body of that name.
   int findBody(std::string_view name) const;
 
@@ -89,6 +106,7 @@ class World {
   void buildRows(double h);
   void integratePositions(double h);
   void storeImpulses();
+  void updateContacts();
   void projectPositions();
   StepPhase phaseAfterPositions(int relaxDone, int projectionsDone) const;
   SolverContext<D> solverContext(double h);
@@ -99,7 +117,13 @@ class World {
   std::vector<Body<D>> bodies_;
   std::unordered_map<std::string, int> bodyIndexByName_;  // first body of each name
   std::vector<std::unique_ptr<Constraint<D>>> constraints_;
+  std::vector<std::unique_ptr<Controller<D>>> controllers_;
+  std::vector<std::unique_ptr<ContactConstraint<D>>> contacts_;
+  std::unordered_set<std::uint64_t> joinedPairs_;  // bodies a constraint keeps apart
+  ContactFinder<D> contactFinder_;
+  std::vector<ContactPoint<D>> contactPoints_;
   std::vector<int> rowOffsets_;
+  int jointRows_ = 0;  // rows of constraints_; the contacts' rows come after
   TraceSink* traceSink_ = nullptr;
   // With a trace sink: the exact solution of each substep's rows, for exact_lambda.
   ExactRowSolve<D> exactSolve_;

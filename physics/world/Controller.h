@@ -1,0 +1,19 @@
+#pragma once
+// Controller<D>: something that acts on a world at the start of each step, before the
+// forces are integrated: game logic such as the ninja rope (fire, reel, wrap, release),
+// a scripted timeline of actions, or a player's input. A controller may change forces,
+// constraint lengths and anchors and add constraints; the step then runs as usual.
+
+namespace tether {
+
+template <int D>
+class World;
+
+template <int D>
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual void beforeStep(World<D>& world) = 0;
+};
+
+}  // namespace tether

@@ -14,6 +14,8 @@ add_library(tether_physics
   solvers/SolverFactory.cpp
   collision/Collide.cpp
   collision/ContactFinder.cpp
+  collision/RayCast.cpp
+  demos/NinjaRope.cpp
   world/World.cpp
   world/Measures.cpp
 )

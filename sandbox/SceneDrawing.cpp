@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "physics/constraints/RopeConstraint.h"
+#include "physics/demos/NinjaRope.h"
 #include "physics/world/Measures.h"
 #include "sandbox/render/ColourMap.h"
 #include "sandbox/render/DisplayNumber.h"
@@ -27,6 +28,8 @@ const Colour anchorColour{0.20f, 0.22f, 0.26f};
 const Colour labelColour{0.08f, 0.10f, 0.14f};
 const Colour highlightColour{0.93f, 0.10f, 0.75f};
 const Colour forceColour{0.85f, 0.08f, 0.10f};
+const Colour springColour{0.25f, 0.45f, 0.75f};
+const Colour contactColour{0.10f, 0.62f, 0.30f};
 
 Vec3 toVec3(const Eigen::Vector2d& v) { return Vec3(float(v.x()), float(v.y()), 0.0f); }
 Vec3 toVec3(const Eigen::Vector3d& v) { return v.cast<float>(); }
@@ -145,6 +148,26 @@ void addSaggingRope(render::DrawList& list, const Vec3& a, const Vec3& b, float 
   }
 }
 
+// A spring as a zigzag coil of a few turns between its anchors, across the line by a
+// fixed width (in 3D in the plane of the line and the y axis, or x when the line is
+// vertical).
+void addCoil(render::DrawList& list, const Vec3& a, const Vec3& b, float width, float radius, const Colour& colour) {
+  const Vec3 line = b - a;
+  Vec3 across = line.cross(Vec3::UnitZ());
+  if (across.norm() < 1e-6f) across = line.cross(Vec3::UnitX());
+  across = across.normalized() * width;
+  constexpr int zigs = 12;
+  Vec3 previous = a;
+  for (int i = 1; i <= zigs + 1; ++i) {
+    // Straight leads at both ends, zigzag between.
+    const float t = (float(i) - 0.5f) / float(zigs);
+    Vec3 point = i == zigs + 1 ? b : Vec3(a + std::clamp(t, 0.0f, 1.0f) * line + ((i % 2) ? 1.0f : -1.0f) * across);
+    if (i == zigs + 1) point = b;
+    list.tubes.push_back({previous, point, radius, colour, true});
+    previous = point;
+  }
+}
+
 template <int D>
 void addConstraint(render::DrawList& list, const World<D>& world, const Constraint<D>& constraint,
                    const Scale& scale, const Colour& valueColour, bool coloured) {
@@ -153,14 +176,19 @@ void addConstraint(render::DrawList& list, const World<D>& world, const Constrai
   Vec3 pa = toVec3(a.worldPoint(constraint.anchorA())), pb = toVec3(b.worldPoint(constraint.anchorB()));
   if constexpr (D == 2) pa.z() = pb.z() = scale.frontZ;
   const std::string type = constraint.typeName();
-  if (type == "ball_socket") {
+  const auto* ropeConstraint = dynamic_cast<const RopeConstraint<D>*>(&constraint);
+  if (ropeConstraint && !ropeConstraint->attached()) return;  // a released ninja rope
+  if (type == "orientation") return;                           // no points to draw
+  if (type == "spring") {
+    addCoil(list, pa, pb, 3.0f * scale.rod, 0.5f * scale.rod, coloured ? valueColour : springColour);
+    for (const Vec3& anchor : {pa, pb}) list.spheres.push_back({anchor, 1.4f * scale.rod, anchorColour});
+  } else if (type == "ball_socket" || type == "hinge" || type == "weld" || type == "prismatic") {
     if ((pb - pa).norm() > 0.5f * scale.rod) list.tubes.push_back({pa, pb, 0.5f * scale.rod, anchorColour, true});
     list.spheres.push_back({pa, 1.8f * scale.rod, coloured ? valueColour : pivotColour});
   } else {
     const bool rope = type == "rope";
     const float radius = rope ? 0.6f * scale.rod : scale.rod;
     const Colour colour = coloured ? valueColour : (rope ? ropeColour : rodColour);
-    const auto* ropeConstraint = dynamic_cast<const RopeConstraint<D>*>(&constraint);
     const float spare = ropeConstraint ? float(ropeConstraint->maxLength()) - (pb - pa).norm() : 0.0f;
     if (ropeConstraint && spare > 0.5f * radius) {
       Vec3 down = toVec3(world.settings().gravity);
@@ -173,6 +201,40 @@ void addConstraint(render::DrawList& list, const World<D>& world, const Constrai
   }
   list.bounds.extend(pa);
   list.bounds.extend(pb);
+}
+
+// The segments of a wrapped ninja rope between its pivots (the free segment, last pivot
+// to the worm, is the rope constraint and is drawn with the others), and its pivots.
+void addNinjaRopes(render::DrawList& list, const World<2>& world, const Scale& scale) {
+  for (const auto& controller : world.controllers()) {
+    const auto* rope = dynamic_cast<const NinjaRope*>(controller.get());
+    if (!rope || !rope->attached()) continue;
+    const auto& pivots = rope->pivots();
+    for (size_t k = 0; k < pivots.size(); ++k) {
+      Vec3 p = toVec3(pivots[k]);
+      p.z() = scale.frontZ;
+      list.spheres.push_back({p, 1.4f * 0.6f * scale.rod * (k == 0 ? 2.0f : 1.0f), anchorColour});
+      if (k + 1 < pivots.size()) {
+        Vec3 q = toVec3(pivots[k + 1]);
+        q.z() = scale.frontZ;
+        list.tubes.push_back({p, q, 0.6f * scale.rod, ropeColour, true});
+      }
+    }
+  }
+}
+
+// Contacts of the step: a dot at each point and a short line along its normal, so a
+// contact can be seen to appear and go.
+template <int D>
+void addContacts(render::DrawList& list, const World<D>& world, const Scale& scale) {
+  for (const auto& contact : world.contacts()) {
+    const Body<D>& b = world.bodies()[size_t(contact->bodyB())];
+    Vec3 p = toVec3(b.worldPoint(contact->anchorB()));
+    if constexpr (D == 2) p.z() = scale.frontZ;
+    const Vec3 n = toVec3(contact->normal());
+    list.frontSpheres.push_back({p, 1.5f * scale.rod, contactColour});
+    list.frontTubes.push_back({p, p + 10.0f * scale.rod * n, 0.5f * scale.rod, contactColour, false});
+  }
 }
 
 template <int D>
@@ -238,7 +300,11 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   render::DrawList list;
   list.dimension = D;
   const Scale scale = sceneScale(world);
-  for (const Body<D>& body : world.bodies()) addBody(list, body, scale);
+  for (const Body<D>& body : world.bodies()) {
+    if (!body.helper) addBody(list, body, scale);
+  }
+  if constexpr (D == 2) addNinjaRopes(list, world, scale);
+  addContacts(list, world, scale);
 
   const auto& constraints = world.constraints();
   std::vector<double> values(constraints.size(), 0.0);

@@ -45,6 +45,7 @@ void writeState(std::ostream& out, const SceneInfo& info, const World<D>& world)
 
   ordered_json bodies = ordered_json::array();
   for (const Body<D>& body : world.bodies()) {
+    if (body.helper) continue;  // a controller's, not the scene's
     bodies.push_back({{"name", body.name},
                       {"position", vectorJson(body.position)},
                       {"orientation", rotationJson(body.rotation)},

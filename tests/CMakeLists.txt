@@ -26,6 +26,9 @@ tether_test_suite(physics_tests
   physics/HardCasesTest.cpp
   physics/TraceTest.cpp
   physics/SolverFamilyTest.cpp
+  physics/JointTest.cpp
+  physics/ContactTest.cpp
+  physics/NinjaRopeTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

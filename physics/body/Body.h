@@ -43,6 +43,10 @@ struct Body {
   double restitution = 0.0;
   bool collides = true;
 
+  // Made by a controller for its own use (the ninja rope's pivots), not by the scene:
+  // not drawn, not in the state file.
+  bool helper = false;
+
   bool isStatic() const { return inverseMass == 0.0 && S::isZero(inverseInertiaLocal); }
   bool rotates() const { return !S::isZero(inverseInertiaLocal); }
 

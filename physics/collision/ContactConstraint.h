@@ -8,7 +8,7 @@
 //                 J = [-n, -(rA x n), n, (rB x n)],  lambda >= 0: a contact only pushes
 //   friction rows one per tangent t (D - 1 of them), C = 0,
 //                 J = [-t, -(rA x t), t, (rB x t)],  |lambda_t| <= mu lambda_n (Coulomb)
-//   restitution   a normal closing faster than 1 m/s bounces back at e times its speed
+//   restitution   a normal closing faster than 0.25 m/s bounces back at e times its speed
 //                 (RowTargets.h), Newton's law of restitution
 //
 // pA and pB are the points found on each surface, carried with their bodies, so C is
@@ -27,7 +27,7 @@ class ContactConstraint final : public Constraint<D> {
  public:
   using S = Space<D>;
   using Vec = typename S::Vec;
-  static constexpr double bounceThreshold = 1.0;  // m/s, as Box2D
+  static constexpr double bounceThreshold = 0.25;  // m/s (Box2D: 1; a cradle swings slower)
 
   ContactConstraint(std::string name, const ContactPoint<D>& point, const Body<D>& a, const Body<D>& b, double friction,
                     double restitution)

@@ -26,19 +26,41 @@ class RopeConstraint final : public AnchorDistanceConstraint<D> {
 
   const char* typeName() const override { return "rope"; }
   void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const override {
+    if (!attached_) {  // a released rope: a row that can carry no impulse
+      this->startRow(rows[0]);
+      rows[0].kind = RowKind::AtMostZero;
+      rows[0].lower = rows[0].upper = 0.0;
+      return;
+    }
     this->buildDistanceRow(bodies, rows[0]);
     rows[0].kind = RowKind::AtMostZero;
     rows[0].upper = 0.0;  // pull only
+    rows[0].rate = lengthRate_;
   }
   // Only a stretched rope is in error: max(C, 0).
   double positionError(std::span<const Body<D>> bodies) const override {
+    if (!attached_) return 0.0;
     double C = 0.0;
     this->evaluate(bodies, &C);
     return std::max(C, 0.0);
   }
 
+  // A rope can be let go of (the ninja rope's release) and attached again; its row stays,
+  // so the rows of the other constraints keep their places.
+  bool attached() const { return attached_; }
+  void setAttached(bool attached) { attached_ = attached; }
+
+  // A rope being reeled: its length changes at this rate (m/s) through the substep, so
+  // its row's target moves with it (Row::rate); the caller changes the length itself.
+  double lengthRate() const { return lengthRate_; }
+  void setLengthRate(double metresPerSecond) { lengthRate_ = metresPerSecond; }
+
   double maxLength() const { return this->length(); }
   void setMaxLength(double maxLength) { this->setLength(maxLength); }
+
+ private:
+  bool attached_ = true;
+  double lengthRate_ = 0.0;
 };
 
 }  // namespace tether

@@ -65,6 +65,7 @@ struct Row {
   double dampingRatio = 0.0;  //   softness and bias for the substep
   double targetSpeed = 0.0;   // Motor rows: J v driven to this speed
   double bounce = 0.0;        // contact normals: separating speed wanted (restitution)
+  double rate = 0.0;          // a moving target, dC/dt = J v - rate (a rope reeling at dL/dt)
   bool keepsBias = false;     // the bias is a target, not a position correction
   // Friction rows: |lambda| <= friction * lambda of the contact's normal row, which is
   // frictionNormalOffset rows before this one (0: not a friction row).

@@ -27,6 +27,10 @@ class SpringConstraint final : public AnchorDistanceConstraint<D> {
     rows[0].dampingRatio = dampingRatio_;
   }
 
+  // A spring's stretch is what it is for, not a failure: its C (in the trace and the
+  // state file) is the stretch, its error 0.
+  double positionError(std::span<const Body<D>>) const override { return 0.0; }
+
   double hertz() const { return hertz_; }
   double dampingRatio() const { return dampingRatio_; }
 

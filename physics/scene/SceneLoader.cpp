@@ -14,6 +14,7 @@
 #include "physics/constraints/RopeConstraint.h"
 #include "physics/constraints/SpringConstraint.h"
 #include "physics/constraints/WeldConstraint.h"
+#include "physics/demos/NinjaRope.h"
 #include "physics/scene/ChainGenerator.h"
 #include "physics/scene/JsonFields.h"
 #include "physics/solvers/SolverFactory.h"
@@ -103,6 +104,7 @@ class SceneBuilder {
     for (const GeneratedItem& item : generated.constraints) {
       addConstraint(world, item.value, item.path, "");
     }
+    if (root_.find("ninja_rope")) addNinjaRope(world);
     return world;
   }
 
@@ -446,6 +448,69 @@ class SceneBuilder {
       drive.maxForce = *maxLoad;
     }
     return drive;
+  }
+
+  // "ninja_rope": the worm, the rope's limits, and a timeline of actions (NinjaRope.h).
+  void addNinjaRope(World<D>& world) {
+    if constexpr (D == 3) {
+      root_.fail("ninja_rope", "the ninja rope is a 2D demo; this scene has dimension 3");
+    } else {
+      JsonFields rope = root_.object("ninja_rope");
+      NinjaRopeSettings settings;
+      const auto worm = rope.string("worm");
+      if (!worm) rope.fail("worm", "missing; expected the name of the body that fires the rope");
+      const int wormIndex = world.findBody(*worm);
+      if (wormIndex < 0) rope.failValue("worm", "the name of a body in this scene", *worm);
+      if (world.bodies()[size_t(wormIndex)].isStatic()) rope.failValue("worm", "a body that can move (not static)", *worm);
+      settings.worm = *worm;
+      settings.maxLength = rope.positive("max_length").value_or(settings.maxLength);
+      settings.minLength = rope.positive("min_length").value_or(std::min(settings.minLength, settings.maxLength));
+      if (settings.minLength > settings.maxLength) rope.fail("min_length", "must be at most max_length");
+      settings.swingForce = rope.nonNegative("swing_force").value_or(0.0);
+      if (const json* actions = rope.find("actions")) {
+        if (!actions->is_array()) rope.failValue("actions", "an array of actions [...]", *actions);
+        for (size_t i = 0; i < actions->size(); ++i) {
+          JsonFields a((*actions)[i], file(), rope.fieldPath("actions") + "[" + std::to_string(i) + "]");
+          settings.actions.push_back(readRopeAction(a));
+        }
+        // In time order; actions at the same time keep the file's order.
+        std::stable_sort(settings.actions.begin(), settings.actions.end(),
+                         [](const NinjaRopeAction& x, const NinjaRopeAction& y) { return x.time < y.time; });
+      }
+      rope.rejectUnknownFields();
+      world.addController(std::make_unique<NinjaRope>(world, std::move(settings)));
+    }
+  }
+
+  static NinjaRopeAction readRopeAction(JsonFields& a) {
+    NinjaRopeAction action;
+    const auto time = a.nonNegative("time");
+    if (!time) a.fail("time", "missing; expected seconds from the start (0 or more)");
+    action.time = *time;
+    const std::string what = a.string("do").value_or("");
+    if (what == "fire") {
+      action.kind = NinjaRopeAction::Kind::Fire;
+      const auto aim = a.vector<2>("aim");
+      if (!aim || !(aim->norm() > 0.0)) a.fail("aim", "missing; expected a direction [x, y], not [0, 0]");
+      action.direction = *aim;
+    } else if (what == "release") {
+      action.kind = NinjaRopeAction::Kind::Release;
+    } else if (what == "reel") {
+      action.kind = NinjaRopeAction::Kind::Reel;
+      const auto speed = a.number("speed");
+      if (!speed) a.fail("speed", "missing; expected metres per second (negative reels in, 0 stops)");
+      action.value = *speed;
+    } else if (what == "swing") {
+      action.kind = NinjaRopeAction::Kind::Swing;
+      const auto direction = a.inRange("direction", -1.0, 1.0);
+      if (!direction) a.fail("direction", "missing; expected -1 (left) to 1 (right), 0 stops");
+      action.value = *direction;
+    } else {
+      const json* given = a.find("do");
+      a.failValue("do", "one of \"fire\", \"release\", \"reel\", \"swing\"", given ? *given : json());
+    }
+    a.rejectUnknownFields();
+    return action;
   }
 
   static double inverse(double angle) { return -angle; }

@@ -11,6 +11,8 @@
 //             gamma = K / a2,  b = (omega / a1) C,  effective mass = 1 / (K + gamma)
 //             which is the implicit Euler step of a spring k = m omega^2 with damper
 //             c = 2 m zeta omega on the row's effective mass m = 1 / K
+//   Rate      a target that moves (a rope reeling in: L changes at dL/dt = rate):
+//             dC/dt = J v - rate, so b -= rate under every stabilisation
 //   Bounce    a contact closing at speed v_n > threshold: J v -> e |v_n| (Newton's
 //             restitution law), b = min(b, -bounce) so a deep contact still pushes out
 
@@ -25,6 +27,7 @@ template <int D>
 void applyRowTargets(std::span<Row<D>> rows, double h) {
   constexpr double twoPi = 6.28318530717958647692;
   for (Row<D>& row : rows) {
+    row.bias -= row.rate;
     if (row.kind == RowKind::Motor) {
       row.bias = -row.targetSpeed;
       row.lower *= h;  // the bounds came as force or torque: the impulse of one substep

@@ -56,7 +56,7 @@ void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
       // bouncing contact its bounce.
       delta = -row.effectiveMass * rowVelocityError(row, jv);
     } else {
-      delta = -row.effectiveMass * jv;  // rigid and unbiased
+      delta = -row.effectiveMass * (jv - row.rate);  // rigid and unbiased (a moving target still moves)
     }
     const double unclamped = row.lambda + delta;
     const double clamped = std::clamp(unclamped, row.lower, row.upper);

@@ -26,6 +26,7 @@ void XpbdSolver<D>::iterate(SolverContext<D>& context) {
   for (size_t i = 0; i < context.rows.size(); ++i) {
     limitFriction(context.rows, i);
     Row<D>& row = context.rows[i];
+    if (row.effectiveMass == 0.0) continue;  // nothing can move along it (a released rope)
     const double jv = jacobianTimesVelocity<D>(row, bodies);
     // 1 / effectiveMass is K + gamma for a spring row (RowTargets.h), K otherwise.
     const double K = row.effectiveMass > 0.0 ? 1.0 / row.effectiveMass : 0.0;

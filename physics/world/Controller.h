@@ -14,6 +14,9 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual void beforeStep(World<D>& world) = 0;
+  // At the start of every substep of length h (after beforeStep in the first): for what
+  // changes continuously, such as a rope being reeled in.
+  virtual void beforeSubstep(World<D>&, double /*h*/) {}
 };
 
 }  // namespace tether

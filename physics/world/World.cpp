@@ -143,6 +143,7 @@ void World<D>::advancePhase() {
         for (const auto& controller : controllers_) controller->beforeStep(*this);
         updateContacts();
       }
+      for (const auto& controller : controllers_) controller->beforeSubstep(*this, substepLength());
       integrateVelocities(substepLength());
       phase_ = StepPhase::BuildRows;
       break;

@@ -10,9 +10,15 @@
 #include <random>
 #include <vector>
 
+#include "physics/collision/ContactConstraint.h"
 #include "physics/constraints/BallSocketConstraint.h"
 #include "physics/constraints/DistanceConstraint.h"
+#include "physics/constraints/HingeConstraint.h"
+#include "physics/constraints/OrientationConstraint.h"
+#include "physics/constraints/PrismaticConstraint.h"
 #include "physics/constraints/RopeConstraint.h"
+#include "physics/constraints/SpringConstraint.h"
+#include "physics/constraints/WeldConstraint.h"
 
 namespace tether {
 namespace {
@@ -119,6 +125,8 @@ void checkConstraint(const Constraint<D>& constraint, const std::vector<Body<D>>
     const Row<D>& row = built[size_t(j)];
     EXPECT_DOUBLE_EQ(row.C, C[size_t(j)]) << constraint.typeName() << " row " << j;
     const double jv = jacobianTimesVelocity<D>(row, bodies);
+    // A motor's and a friction row's C is 0 by definition: J is a velocity, not dC/dt.
+    if (row.kind == RowKind::Motor || row.frictionNormalOffset != 0) continue;
     const double finiteDifference = (Cplus[size_t(j)] - Cminus[size_t(j)]) / (2.0 * eps);
     EXPECT_NEAR(jv, finiteDifference, 1e-6 * (1.0 + std::abs(jv)))
         << constraint.typeName() << " row " << j << " in " << D << "D";
@@ -136,6 +144,31 @@ void checkAllTypes(unsigned seed, bool staticA) {
   checkConstraint(DistanceConstraint<D>("rod", 0, 1, anchorA, anchorB, 1.3), bodies);
   checkConstraint(RopeConstraint<D>("rope", 0, 1, anchorA, anchorB, 0.7), bodies);
   checkConstraint(BallSocketConstraint<D>("ball", 0, 1, anchorA, anchorB), bodies);
+  checkConstraint(SpringConstraint<D>("spring", 0, 1, anchorA, anchorB, 0.9, 5.0, 0.3), bodies);
+  // The joints that hold an orientation start at their rest rotation (C = 0 there for
+  // the angular rows; in 3D their J is exact at C = 0).
+  AxisDrive<D> drive;
+  drive.limited = drive.motor = true;
+  drive.lower = -0.5, drive.upper = 0.7, drive.speed = 1.0, drive.maxForce = 10.0;
+  const auto axis = random.vec(1.0).normalized();
+  checkConstraint(HingeConstraint<D>("hinge", bodies, 0, 1, anchorA, anchorB, axis, drive), bodies);
+  checkConstraint(PrismaticConstraint<D>("slider", bodies, 0, 1, anchorA, anchorB, axis, drive), bodies);
+  checkConstraint(WeldConstraint<D>("weld", bodies, 0, 1, anchorA, anchorB), bodies);
+  checkConstraint(OrientationConstraint<D>("orientation", bodies, 0, 1, 0.0, 0.0), bodies);
+  // A contact made where the bodies are now, normal from a random direction.
+  ContactPoint<D> point{0, 1, random.vec(1.0).normalized(), bodies[0].worldPoint(anchorA), bodies[1].worldPoint(anchorB), 0.0, 0};
+  checkConstraint(ContactConstraint<D>("contact", point, bodies[0], bodies[1], 0.5, 0.0), bodies);
+}
+
+// The 2D weld's angular row is exact at any error, not only at C = 0.
+TEST(Jacobian, WeldIsExactAwayFromRest2D) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    RandomScene<2> random(seed);
+    std::vector<Body<2>> bodies = {random.body(false), random.body(false)};
+    const WeldConstraint<2> weld("weld", bodies, 0, 1, random.vec(0.5), random.vec(0.5));
+    bodies[1].rotation += 0.4;
+    checkConstraint(weld, bodies);
+  }
 }
 
 TEST(Jacobian, MatchesFiniteDifferenceOfC2D) {

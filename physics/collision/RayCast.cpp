@@ -1,0 +1,85 @@
+#include "physics/collision/RayCast.h"
+
+#include <cmath>
+#include <limits>
+
+namespace tether {
+
+namespace {
+
+template <int D>
+using Vec = typename Space<D>::Vec;
+
+// Distance along the ray to the body's surface and the surface normal there, if hit.
+template <int D>
+bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction, double& t, Vec<D>& normal) {
+  switch (body.shape.type) {
+    case ShapeType::Box: {
+      const Vec<D> o = body.localPoint(origin);
+      const Vec<D> d = Space<D>::inverseRotate(body.rotation, direction);
+      const Vec<D>& h = body.shape.halfExtents;
+      double enter = 0.0, exit = std::numeric_limits<double>::infinity();
+      int enterAxis = -1;
+      for (int k = 0; k < D; ++k) {
+        if (std::abs(d[k]) < 1e-300) {
+          if (std::abs(o[k]) > h[k]) return false;  // parallel to the slab and outside it
+          continue;
+        }
+        double t0 = (-h[k] - o[k]) / d[k], t1 = (h[k] - o[k]) / d[k];
+        if (t0 > t1) std::swap(t0, t1);
+        if (t0 > enter) enter = t0, enterAxis = k;
+        exit = std::min(exit, t1);
+        if (enter > exit) return false;
+      }
+      if (enterAxis < 0) return false;  // the origin is inside the box
+      Vec<D> n = Vec<D>::Zero();
+      n[enterAxis] = d[enterAxis] > 0.0 ? -1.0 : 1.0;
+      t = enter;
+      normal = body.arm(n);
+      return true;
+    }
+    case ShapeType::Sphere: {
+      const Vec<D> m = origin - body.position;
+      const double b = m.dot(direction), c = m.squaredNorm() - body.shape.radius * body.shape.radius;
+      if (c <= 0.0) return false;  // inside
+      const double discriminant = b * b - c;
+      if (discriminant < 0.0 || b > 0.0) return false;
+      t = -b - std::sqrt(discriminant);
+      normal = (m + t * direction).normalized();
+      return true;
+    }
+    case ShapeType::Plane: {
+      const Vec<D> n = body.arm(body.shape.normal);
+      const double height = (origin - body.position).dot(n), closing = -direction.dot(n);
+      if (height <= 0.0 || closing <= 0.0) return false;
+      t = height / closing;
+      normal = n;
+      return true;
+    }
+    case ShapeType::Capsule:
+    case ShapeType::Point: return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+template <int D>
+std::optional<RayHit<D>> rayCast(std::span<const Body<D>> bodies, const Vec<D>& origin, const Vec<D>& direction,
+                                 double maxDistance, int ignore, bool staticOnly) {
+  std::optional<RayHit<D>> best;
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    const Body<D>& body = bodies[i];
+    if (int(i) == ignore || !body.collides || (staticOnly && !body.isStatic())) continue;
+    double t = 0.0;
+    Vec<D> normal;
+    if (!hitBody(body, origin, direction, t, normal) || t > maxDistance) continue;
+    if (!best || t < best->distance) best = RayHit<D>{int(i), t, Vec<D>(origin + t * direction), normal};
+  }
+  return best;
+}
+
+template std::optional<RayHit<2>> rayCast<2>(std::span<const Body<2>>, const Vec<2>&, const Vec<2>&, double, int, bool);
+template std::optional<RayHit<3>> rayCast<3>(std::span<const Body<3>>, const Vec<3>&, const Vec<3>&, double, int, bool);
+
+}  // namespace tether

@@ -1,0 +1,101 @@
+#pragma once
+// The Worms ninja rope (2D): a worm (any dynamic body) fires a rope along an aim; a ray
+// cast finds the girder it hooks onto; the worm swings on it, reels in and out, and lets
+// go. The rope is a rope constraint (a maximum length, so it goes slack when the worm
+// moves inward) from the last pivot to the worm; the pivots are a static body of their
+// own, so the rope can hook anything static.
+//
+// Wrapping, as in the game: when the rope's free segment sweeps across a girder corner
+// in a step (the corner lies in the triangle of last pivot, worm before, worm after),
+// the corner becomes the new pivot and the free segment loses the length now fixed
+// between the two pivots. When the worm swings back until the rope straightens at that
+// corner (the bend there changes sign), the pivot is removed and the length returned.
+//
+// Input comes from the keyboard (sandbox view) or from a timeline of actions in the
+// scene file, applied at the start of the first step at or after their time; both call
+// the same functions, so a timeline replays what a player did.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/constraints/RopeConstraint.h"
+#include "physics/world/World.h"
+
+namespace tether {
+
+struct NinjaRopeAction {
+  enum class Kind { Fire, Release, Reel, Swing };
+  double time = 0.0;
+  Kind kind = Kind::Fire;
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitY();  // Fire: the aim
+  double value = 0.0;  // Reel: m/s (negative reels in, 0 stops); Swing: -1 left .. 1 right
+};
+
+struct NinjaRopeSettings {
+  std::string worm;          // the body that fires and swings
+  double maxLength = 15.0;   // metres: the longest rope (and the ray cast's reach)
+  double minLength = 0.5;    // metres: reeling in stops here
+  double swingForce = 0.0;   // newtons, along x, while swinging (also walks on the ground)
+  std::vector<NinjaRopeAction> actions;  // in time order
+};
+
+class NinjaRope final : public Controller<2> {
+ public:
+  using Vec = Eigen::Vector2d;
+  static constexpr double cornerOffset = 1e-3;  // a wrap pivot sits this far outside its corner
+
+  // Adds the pivot body ("<worm> rope pivot") and the rope (named "ninja_rope", not
+  // attached) to the world. Throws std::invalid_argument when the worm is not a
+  // dynamic body of the world.
+  NinjaRope(World<2>& world, NinjaRopeSettings settings);
+
+  void beforeStep(World<2>& world) override;
+  void beforeSubstep(World<2>& world, double h) override;
+
+  // --- input -------------------------------------------------------------------------
+  // Casts along the aim from the worm; hooks the first static body within maxLength.
+  // Returns false (and stays as it was) when nothing is hit.
+  bool fire(World<2>& world, const Vec& aim);
+  void release();
+  void setReelSpeed(double metresPerSecond) { reelSpeed_ = metresPerSecond; }
+  void setSwing(double direction) { swing_ = std::clamp(direction, -1.0, 1.0); }
+
+  // --- state ---------------------------------------------------------------------------
+  bool attached() const { return rope_->attached(); }
+  // The hook point, then the corners the rope is wrapped around, world.
+  const std::vector<Vec>& pivots() const { return pivots_; }
+  // The whole rope: the fixed segments between pivots plus the free segment's maximum.
+  double length() const { return fixedLength_ + rope_->maxLength(); }
+  // The free segment's maximum length (the rope constraint's).
+  double freeLength() const { return rope_->maxLength(); }
+  int worm() const { return worm_; }
+  const RopeConstraint<2>& rope() const { return *rope_; }
+  const NinjaRopeSettings& settings() const { return settings_; }
+  int wrapsMade() const { return wrapsMade_; }
+  int unwrapsMade() const { return unwrapsMade_; }
+
+ private:
+  void runTimeline(World<2>& world);
+  void reel(double h);
+  void wrapAndUnwrap(std::span<const Body<2>> bodies);
+  bool unwrapOne(const Vec& worm);
+  bool wrapOne(std::span<const Body<2>> bodies, const Vec& before, const Vec& after);
+  void setFreeSegment(const Vec& pivot, double maxLength);
+
+  NinjaRopeSettings settings_;
+  int worm_ = -1;
+  int pivotBody_ = -1;
+  RopeConstraint<2>* rope_ = nullptr;
+  std::vector<Vec> pivots_;
+  std::vector<int> bendSigns_;  // per wrap pivot (pivots_[k], k >= 1): the side the rope bends to
+  double fixedLength_ = 0.0;
+  double reelSpeed_ = 0.0;
+  double swing_ = 0.0;
+  size_t nextAction_ = 0;
+  Vec wormBefore_ = Vec::Zero();
+  int wrapsMade_ = 0;
+  int unwrapsMade_ = 0;
+};
+
+}  // namespace tether

@@ -7,21 +7,25 @@ namespace tether::sandbox {
 
 template <int D>
 void SolverLab::attach(World<D>& world) {
-  constraintOfRow_.clear();
-  rowInConstraint_.clear();
-  names_.clear();
   records_.clear();
   iterationOfRecord_.clear();
   where_ = TracePoint{};
-  const auto& constraints = world.constraints();
-  for (size_t c = 0; c < constraints.size(); ++c) {
-    names_.push_back(constraints[c]->name());
-    for (int r = 0; r < constraints[c]->rowCount(); ++r) {
-      constraintOfRow_.push_back(int(c));
-      rowInConstraint_.push_back(r);
-    }
-  }
-  latestOfRow_.assign(constraintOfRow_.size(), -1);
+  nameRows_ = [this, &world] {
+    constraintOfRow_.clear();
+    rowInConstraint_.clear();
+    names_.clear();
+    auto add = [&](const Constraint<D>& constraint) {
+      for (int r = 0; r < constraint.rowCount(); ++r) {
+        constraintOfRow_.push_back(int(names_.size()));
+        rowInConstraint_.push_back(r);
+      }
+      names_.push_back(constraint.name());
+    };
+    for (const auto& constraint : world.constraints()) add(*constraint);
+    for (const auto& contact : world.contacts()) add(*contact);
+    latestOfRow_.assign(constraintOfRow_.size(), -1);
+  };
+  nameRows_();
   world.setTraceSink(this);
 }
 
@@ -29,7 +33,7 @@ void SolverLab::record(const TracePoint& where, const RowIterationRecord& row) {
   if (where.step != where_.step || where.substep != where_.substep) {
     records_.clear();
     iterationOfRecord_.clear();
-    std::fill(latestOfRow_.begin(), latestOfRow_.end(), -1);
+    nameRows_();
   }
   where_ = where;
   latestOfRow_[size_t(row.row)] = int(records_.size());

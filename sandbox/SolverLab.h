@@ -3,6 +3,7 @@
 // iteration, recorded through the trace sink. Works the same whether the world is
 // stepped whole or one iteration at a time (World::advanceIteration).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,8 @@ namespace tether::sandbox {
 
 class SolverLab final : public TraceSink {
  public:
-  // Names the rows after the world's constraints and attaches the lab as its sink.
+  // Names the rows after the world's constraints and attaches the lab as its sink. Rows
+  // are named again at every new substep, as contacts come and go.
   template <int D>
   void attach(World<D>& world);
 
@@ -37,6 +39,9 @@ class SolverLab final : public TraceSink {
   std::vector<float> exactGapByIteration(int row) const;
 
  private:
+  // The world's rows as they are laid out now: the constraints', then this step's
+  // contacts' (constraint index constraints().size() + k for contact k).
+  std::function<void()> nameRows_;
   std::vector<int> constraintOfRow_, rowInConstraint_;
   std::vector<std::string> names_;
   std::vector<RowIterationRecord> records_;  // this substep, in the order they came

@@ -54,7 +54,7 @@ std::vector<std::string> parseNameList(const std::string& text, const std::strin
 
 template <int D>
 TraceWriter<D>::TraceWriter(std::ostream& out, const World<D>& world, const TraceFilter& filter)
-    : out_(out), filter_(filter) {
+    : out_(out), world_(world), filter_(filter) {
   const auto& constraints = world.constraints();
   std::vector<char> wanted(constraints.size(), filter.constraints.empty() ? 1 : 0);
   for (const std::string& name : filter.constraints) {
@@ -79,9 +79,20 @@ TraceWriter<D>::TraceWriter(std::ostream& out, const World<D>& world, const Trac
 template <int D>
 void TraceWriter<D>::record(const TracePoint& where, const RowIterationRecord& r) {
   if (where.step < filter_.firstStep || (filter_.lastStep != -1 && where.step > filter_.lastStep)) return;
-  if (!selected_[size_t(r.row)]) return;
-  out_ << where.step << ',' << where.substep << ',' << where.iteration << ',' << constraintName_[size_t(r.row)] << ','
-       << rowInConstraint_[size_t(r.row)] << ',' << formatNumber(r.C) << ',' << formatNumber(r.jvBefore) << ','
+  // Rows past the constraints' are this step's contacts: named as they come, and kept
+  // when no constraint filter is given.
+  std::string contactName;
+  int contactRow = 0;
+  const bool isContact = size_t(r.row) >= selected_.size();
+  if (isContact) {
+    if (!filter_.constraints.empty()) return;
+    contactName = csvField(world_.constraintOfRow(r.row, &contactRow).name());
+  } else if (!selected_[size_t(r.row)]) {
+    return;
+  }
+  out_ << where.step << ',' << where.substep << ',' << where.iteration << ','
+       << (isContact ? contactName : constraintName_[size_t(r.row)]) << ','
+       << (isContact ? contactRow : rowInConstraint_[size_t(r.row)]) << ',' << formatNumber(r.C) << ',' << formatNumber(r.jvBefore) << ','
        << formatNumber(r.bias) << ',' << formatNumber(r.effectiveMass) << ',' << formatNumber(r.deltaLambda) << ','
        << formatNumber(r.lambda) << ',' << formatNumber(r.lower) << ',' << formatNumber(r.upper) << ','
        << (r.clamped ? 1 : 0) << ',' << formatNumber(r.jvAfter) << ',' << where.phase << ','

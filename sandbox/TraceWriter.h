@@ -41,6 +41,7 @@ class TraceWriter final : public TraceSink {
 
  private:
   std::ostream& out_;
+  const World<D>& world_;
   TraceFilter filter_;
   std::vector<std::string> constraintName_;  // per row of World::rows()
   std::vector<int> rowInConstraint_;

@@ -69,8 +69,18 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
     upper[r] = rows[r].upper;
   }
 
-  // Active set: free rows are solved, fixed rows sit at a bound.
+  // Active set: free rows are solved, fixed rows sit at a bound. A limit that is not
+  // violated (a slack rope, a joint inside its limits, a contact not yet touching)
+  // starts fixed at lambda = 0: it joins only if the velocities would break it, which
+  // also keeps it from making K singular beside a motor or another limit with the same J.
   std::vector<char> fixed(rows.size(), 0);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const Row<D>& row = rows[r];
+    if ((row.kind == RowKind::AtLeastZero && row.C >= 0.0) || (row.kind == RowKind::AtMostZero && row.C <= 0.0)) {
+      fixed[r] = 1;
+      lambda[r] = 0.0;
+    }
+  }
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
   for (int round = 0; round <= 2 * int(n) + 2; ++round) {
     // Friction bounds follow the normal impulses of the last round (a fixed point: the

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "physics/demos/NinjaRope.h"
 #include "physics/solvers/SolverFactory.h"
 #include "physics/world/Measures.h"
 #include "sandbox/CommandError.h"
@@ -81,8 +82,9 @@ class ViewSession {
       }
       controls_.draw.highlightConstraint = solverPanel_.selectedConstraint;
 
-      const render::DrawList list =
+      render::DrawList list =
           std::visit([&](auto& world) { return buildDrawList(world, controls_.draw); }, scene_->world);
+      addAim(list);
       target_->bindForScene();
       renderer_.draw(list, view_.grid, view_.camera, width, height);
       // Text and panels go on the frame target as off-screen, then the finished frame is
@@ -123,6 +125,51 @@ class ViewSession {
     if (input.togglePlay) controls_.playing = !controls_.playing;
     if (input.stepOnce) ++controls_.stepRequests;
     if (input.restart) controls_.restartRequested = true;
+    if (auto* world = std::get_if<World<2>>(&scene_->world)) {
+      if (NinjaRope* rope = ninjaRope(*world)) steerRope(*world, *rope, input);
+    }
+  }
+
+  static NinjaRope* ninjaRope(World<2>& world) {
+    for (const auto& controller : world.controllers()) {
+      if (auto* rope = dynamic_cast<NinjaRope*>(controller.get())) return rope;
+    }
+    return nullptr;
+  }
+
+  // The ninja rope by keyboard, as in Worms: A / D swing (or roll along the ground),
+  // W / Q reel in and out, the arrows raise and lower the aim, F fires or lets go. The
+  // same calls as the scene file's timeline.
+  void steerRope(World<2>& world, NinjaRope& rope, const window::WindowInput& input) {
+    constexpr float reelSpeed = 4.0f;  // m/s
+    if (input.swing != 0.0f) facing_ = input.swing;
+    aimDegrees_ = std::clamp(aimDegrees_ + 1.5f * input.aim, 0.0f, 90.0f);
+    // Only a change of key: between presses the scene's timeline keeps control.
+    if (input.swing != lastSwing_) rope.setSwing(input.swing);
+    if (input.reel != lastReel_) rope.setReelSpeed(reelSpeed * input.reel);
+    lastSwing_ = input.swing;
+    lastReel_ = input.reel;
+    if (input.fire) {
+      if (rope.attached()) rope.release();
+      else if (!rope.fire(world, aimDirection())) message_ = "the rope found nothing to hook within reach";
+      else message_.clear();
+    }
+  }
+
+  Eigen::Vector2d aimDirection() const {
+    const double a = double(aimDegrees_) * 3.14159265358979 / 180.0;
+    return Eigen::Vector2d(facing_ * std::cos(a), std::sin(a));
+  }
+
+  // The aim, drawn from the worm as a short line while the rope is not hooked.
+  void addAim(render::DrawList& list) {
+    auto* world = std::get_if<World<2>>(&scene_->world);
+    NinjaRope* rope = world ? ninjaRope(*world) : nullptr;
+    if (!rope || rope->attached()) return;
+    const Body<2>& worm = world->bodies()[size_t(rope->worm())];
+    const Eigen::Vector2d from = worm.position, to = from + 1.5 * aimDirection();
+    list.frontTubes.push_back({render::Vec3(float(from.x()), float(from.y()), 0.0f),
+                               render::Vec3(float(to.x()), float(to.y()), 0.0f), 0.03f, render::Colour{0.85f, 0.08f, 0.10f}, false});
   }
 
   // What the panel asked for.
@@ -221,6 +268,9 @@ class ViewSession {
     s.sceneId = sceneId_;
     s.dimension = scene_->info.dimension;
     s.message = message_;
+    if (auto* world = std::get_if<World<2>>(&scene_->world); world && ninjaRope(*world)) {
+      s.keys = "Ninja rope: A / D swing, W / Q reel in / out, up / down arrows aim, F fire or let go";
+    }
     std::visit(
         [&](const auto& world) {
           s.time = world.time();
@@ -253,6 +303,9 @@ class ViewSession {
   bool needsFraming_ = true;
   double pendingSteps_ = 0.0;
   std::string message_;
+  float aimDegrees_ = 60.0f;  // the ninja rope's aim above the horizontal
+  float facing_ = 1.0f;       // +1 right, -1 left: the way the worm last swung
+  float lastSwing_ = 0.0f, lastReel_ = 0.0f;
   render::SceneRenderer renderer_;
   std::unique_ptr<render::FrameTarget> target_;
 };

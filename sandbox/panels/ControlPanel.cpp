@@ -39,6 +39,7 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   ImGui::Text("t = %.3f s   step %ld", status.time, status.step);
   ImGui::Text("max |C| = %.3g   energy %.4g J", status.maxError, status.energy);
   if (!status.message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1.0f), "%s", status.message.c_str());
+  if (!status.keys.empty()) ImGui::TextWrapped("%s", status.keys.c_str());
 
   ImGui::Separator();
   if (ImGui::Button(c.playing ? "Pause" : "Play")) c.playing = !c.playing;

@@ -35,6 +35,7 @@ struct ViewStatus {
   double maxError = 0.0;
   double energy = 0.0;
   std::string message;  // e.g. why the simulation stopped
+  std::string keys;     // the scene's own keys (a ninja rope's), when it has any
 };
 
 void drawControlPanel(ViewControls& controls, const ViewStatus& status, const std::vector<std::string>& sceneIds,

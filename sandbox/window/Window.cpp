@@ -102,6 +102,11 @@ WindowInput Window::beginFrame() {
     input.togglePlay = ImGui::IsKeyPressed(GLFW_KEY_SPACE, false);
     input.stepOnce = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) || ImGui::IsKeyPressed(GLFW_KEY_S);
     input.restart = ImGui::IsKeyPressed(GLFW_KEY_R, false);
+    auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0f : 0.0f; };
+    input.swing = held(GLFW_KEY_D) - held(GLFW_KEY_A);
+    input.reel = held(GLFW_KEY_Q) - held(GLFW_KEY_W);
+    input.aim = held(GLFW_KEY_UP) - held(GLFW_KEY_DOWN);
+    input.fire = ImGui::IsKeyPressed(GLFW_KEY_F, false);
   }
   return input;
 }

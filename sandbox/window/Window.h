@@ -20,6 +20,11 @@ struct WindowInput {
   bool togglePlay = false;           // space
   bool stepOnce = false;             // right arrow or S
   bool restart = false;              // R
+  // Game keys (the ninja rope): held keys as -1, 0 or 1, and presses.
+  float swing = 0.0f;                // A left, D right
+  float reel = 0.0f;                 // W in (-1), Q out (+1)
+  float aim = 0.0f;                  // up arrow raises the aim, down arrow lowers it
+  bool fire = false;                 // F: fire, or let go when hooked
 };
 
 class Window {

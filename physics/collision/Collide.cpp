@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tether {
 
@@ -79,6 +80,88 @@ void boxPlane(const Body<D>& plane, int ia, const Body<D>& box, int ib, double m
   }
 }
 
+// Box against box, 2D only: the separating axis test on the four face normals, then the
+// incident edge clipped against the reference face (Catto, Box2D-Lite and b2CollidePolygons).
+//   separation along a face normal n of box R:  s = min over the other box's vertices
+//   of n . (v - p_face); the contact's normal is the face with the largest s (the least
+//   overlap); the other box's edge most against n is clipped to the face's side planes,
+//   and each clipped point with s below the margin is a contact point.
+struct Box2 {
+  Vec<2> centre;
+  Vec<2> axis[2];  // unit, world
+  Vec<2> half;
+
+  explicit Box2(const Body<2>& b) : centre(b.position), half(b.shape.halfExtents) {
+    axis[0] = b.arm(Vec<2>::UnitX());
+    axis[1] = b.arm(Vec<2>::UnitY());
+  }
+  // Face f = 0..3: normals +x, +y, -x, -y of the box frame.
+  Vec<2> normal(int f) const { return (f < 2 ? 1.0 : -1.0) * axis[f % 2]; }
+  double extent(int f) const { return half[f % 2]; }
+  Vec<2> vertex(int v) const {  // counter-clockwise from (+x, +y)
+    static const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+    return centre + sx[v] * half.x() * axis[0] + sy[v] * half.y() * axis[1];
+  }
+};
+
+// The face of r with the largest separation from o, and that separation.
+double largestSeparation(const Box2& r, const Box2& o, int& face) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (int f = 0; f < 4; ++f) {
+    const Vec<2> n = r.normal(f);
+    const double planeOffset = n.dot(r.centre) + r.extent(f);
+    double deepest = std::numeric_limits<double>::infinity();
+    for (int v = 0; v < 4; ++v) deepest = std::min(deepest, n.dot(o.vertex(v)) - planeOffset);
+    if (deepest > best) best = deepest, face = f;
+  }
+  return best;
+}
+
+void boxBox(const Body<2>& a, int ia, const Body<2>& b, int ib, double margin, std::vector<ContactPoint<2>>& out) {
+  const Box2 boxA(a), boxB(b);
+  int faceA = 0, faceB = 0;
+  const double separationA = largestSeparation(boxA, boxB, faceA);
+  if (separationA > margin) return;
+  const double separationB = largestSeparation(boxB, boxA, faceB);
+  if (separationB > margin) return;
+  // Prefer A's face unless B's is clearly better, so the choice does not flicker.
+  const bool referenceIsA = separationB <= separationA + 1e-3 * std::max(boxA.half.maxCoeff(), boxB.half.maxCoeff()) ;
+  const Box2& reference = referenceIsA ? boxA : boxB;
+  const Box2& incident = referenceIsA ? boxB : boxA;
+  const int face = referenceIsA ? faceA : faceB;
+  const Vec<2> n = reference.normal(face);
+  // The incident edge: the one whose normal points most against n.
+  int edge = 0;
+  double mostAgainst = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < 4; ++f) {
+    const double d = incident.normal(f).dot(n);
+    if (d < mostAgainst) mostAgainst = d, edge = f;
+  }
+  // Edge f of the box runs between the two vertices on that face.
+  static const int faceVertices[4][2] = {{3, 0}, {0, 1}, {1, 2}, {2, 3}};
+  Vec<2> clip[2] = {incident.vertex(faceVertices[edge][0]), incident.vertex(faceVertices[edge][1])};
+  // Clip to the reference face's two side planes, t . p <= extent along the face tangent.
+  const Vec<2> tangent(-n.y(), n.x());
+  const double sideExtent = reference.extent(face + 1);
+  const double centreAlong = tangent.dot(reference.centre);
+  for (const double side : {1.0, -1.0}) {
+    const double limit = side * centreAlong + sideExtent;
+    const double d0 = side * tangent.dot(clip[0]) - limit, d1 = side * tangent.dot(clip[1]) - limit;
+    if (d0 > 0.0 && d1 > 0.0) return;  // wholly beside the face
+    if (d0 > 0.0) clip[0] = clip[0] + (d0 / (d0 - d1)) * (clip[1] - clip[0]);
+    else if (d1 > 0.0) clip[1] = clip[1] + (d1 / (d1 - d0)) * (clip[0] - clip[1]);
+  }
+  const double faceOffset = n.dot(reference.centre) + reference.extent(face);
+  for (int k = 0; k < 2; ++k) {
+    const double separation = n.dot(clip[k]) - faceOffset;
+    if (separation > margin) continue;
+    const Vec<2> onFace = clip[k] - separation * n;
+    const int feature = 1 + face * 8 + edge * 2 + k + (referenceIsA ? 0 : 32);
+    if (referenceIsA) out.push_back({ia, ib, n, onFace, clip[k], separation, feature});
+    else out.push_back({ia, ib, Vec<2>(-n), clip[k], onFace, separation, feature});
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -92,7 +175,12 @@ bool collide(const Body<D>& a, int ia, const Body<D>& b, int ib, double margin, 
   else if (ta == ShapeType::Sphere && tb == ShapeType::Plane) spherePlane(b, ib, a, ia, margin, out);
   else if (ta == ShapeType::Plane && tb == ShapeType::Box) boxPlane(a, ia, b, ib, margin, out);
   else if (ta == ShapeType::Box && tb == ShapeType::Plane) boxPlane(b, ib, a, ia, margin, out);
-  else return false;
+  else if constexpr (D == 2) {
+    if (ta == ShapeType::Box && tb == ShapeType::Box) boxBox(a, ia, b, ib, margin, out);
+    else return false;
+  } else {
+    return false;
+  }
   return true;
 }
 

@@ -43,8 +43,15 @@ void ExactRowSolve<D>::assemble(std::span<const Row<D>> rows, std::span<const Bo
     }
   }
   // A soft row (spring): J v + b + gamma lambda = 0 puts gamma on K's diagonal.
+  // Friction rows get a touch of it too (1e-6 of their own K): two contact points of the
+  // same pair of bodies have friction rows with the same J, a K with no unique answer,
+  // and the regularised solve shares the friction equally instead of picking opposite
+  // extremes at the cone.
   for (size_t r = 0; r < rows.size(); ++r) {
     if (rows[r].softness != 0.0) triplets_.emplace_back(int(r), int(r), rows[r].softness);
+    if (rows[r].frictionNormalOffset != 0 && rows[r].effectiveMass > 0.0) {
+      triplets_.emplace_back(int(r), int(r), 1e-6 / rows[r].effectiveMass);
+    }
   }
   K_.resize(Eigen::Index(rows.size()), Eigen::Index(rows.size()));
   K_.setFromTriplets(triplets_.begin(), triplets_.end());  // duplicates (two shared bodies) are summed
@@ -63,35 +70,61 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
   for (Eigen::Index r = 0; r < n; ++r) {
     residual[r] = rowVelocityError(rows[size_t(r)], jacobianTimesVelocity<D>(rows[size_t(r)], bodies));
   }
+  // Friction's bounds depend on the normal impulses (|lambda_t| <= mu lambda_n): each
+  // pass solves with the bounds fixed from the last pass's normal impulses (the first
+  // from the impulses the rows start with), until the normal impulses settle.
   std::vector<double> lower(rows.size()), upper(rows.size());
+  bool hasFriction = false;
   for (size_t r = 0; r < rows.size(); ++r) {
     lower[r] = rows[r].lower;
     upper[r] = rows[r].upper;
+    hasFriction = hasFriction || rows[r].frictionNormalOffset != 0;
   }
-
-  // Active set: free rows are solved, fixed rows sit at a bound. A limit that is not
-  // violated (a slack rope, a joint inside its limits, a contact not yet touching)
-  // starts fixed at lambda = 0: it joins only if the velocities would break it, which
-  // also keeps it from making K singular beside a motor or another limit with the same J.
-  std::vector<char> fixed(rows.size(), 0);
-  for (size_t r = 0; r < rows.size(); ++r) {
-    const Row<D>& row = rows[r];
-    if ((row.kind == RowKind::AtLeastZero && row.C >= 0.0) || (row.kind == RowKind::AtMostZero && row.C <= 0.0)) {
-      fixed[r] = 1;
-      lambda[r] = 0.0;
-    }
-  }
-  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
-  for (int round = 0; round <= 2 * int(n) + 2; ++round) {
-    // Friction bounds follow the normal impulses of the last round (a fixed point: the
-    // friction cone is not a box, so this is the one place the exact solve iterates).
+  std::vector<double> normalBefore;
+  for (int pass = 0; pass < (hasFriction ? 4 : 1); ++pass) {
     for (size_t r = 0; r < rows.size(); ++r) {
       if (rows[r].frictionNormalOffset == 0) continue;
       const double limit = rows[r].friction * std::max(lambda[size_t(std::ptrdiff_t(r) + rows[r].frictionNormalOffset)], 0.0);
       lower[r] = -limit;
       upper[r] = limit;
-      if (fixed[r]) lambda[r] = std::clamp(lambda[r], lower[r], upper[r]);
     }
+    normalBefore = lambda;
+    for (size_t r = 0; r < rows.size(); ++r) lambda[r] = rows[r].lambda;
+    if (!solveWithBounds(rows, residual, lower, upper, lambda)) return false;
+    double change = 0.0, size = 1e-300;
+    for (size_t r = 0; r < rows.size(); ++r) {
+      if (rows[r].kind != RowKind::AtLeastZero) continue;
+      change = std::max(change, std::abs(lambda[r] - normalBefore[r]));
+      size = std::max(size, std::abs(lambda[r]));
+    }
+    if (change <= 1e-9 * size) break;
+  }
+  return true;
+}
+
+// The box-bounded problem: find delta with lower <= lambda0 + delta <= upper and, for
+// each row, K delta + r = 0 where lambda is inside its bounds, or the sign that holds it
+// at the bound. An active set: free rows are solved, fixed rows sit at a bound.
+template <int D>
+bool ExactRowSolve<D>::solveWithBounds(std::span<const Row<D>> rows, const Eigen::VectorXd& residual,
+                                       const std::vector<double>& lower, const std::vector<double>& upper,
+                                       std::vector<double>& lambda) {
+  const Eigen::Index n = Eigen::Index(rows.size());
+  // A limit that is not violated (a slack rope, a joint inside its limits, a contact not
+  // yet touching) starts fixed at lambda = 0: it joins only if the velocities would
+  // break it, which also keeps it from making K singular beside a motor or another
+  // limit with the same J. So does a friction row with no normal impulse to lean on.
+  std::vector<char> fixed(rows.size(), 0);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const Row<D>& row = rows[r];
+    if ((row.kind == RowKind::AtLeastZero && row.C >= 0.0) || (row.kind == RowKind::AtMostZero && row.C <= 0.0) ||
+        lower[r] == upper[r]) {
+      fixed[r] = 1;
+      lambda[r] = std::clamp(0.0, lower[r], upper[r]);
+    }
+  }
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+  for (int round = 0; round <= 2 * int(n) + 2; ++round) {
     // K_FF delta_F = -(r_F + K_FB delta_B): the fixed rows enter as known impulses,
     // and each fixed row is an identity row of the system.
     Eigen::SparseMatrix<double> system = K_;
@@ -127,8 +160,7 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
     bool changed = false;
     const Eigen::VectorXd after = residual + K_ * delta;  // J v + b once every delta is applied
     for (size_t r = 0; r < rows.size(); ++r) {
-      const Row<D>& row = rows[r];
-      const double value = row.lambda + delta[Eigen::Index(r)];
+      const double value = rows[r].lambda + delta[Eigen::Index(r)];
       if (!fixed[r]) {
         if (value > upper[r] || value < lower[r]) {
           fixed[r] = 1;
@@ -137,7 +169,7 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
         } else {
           lambda[r] = value;
         }
-      } else {
+      } else if (lower[r] < upper[r]) {
         // At the upper bound the row wants more (J v + b < 0); at the lower, less. Free it
         // when the velocity says otherwise.
         const bool atUpper = lambda[r] >= upper[r];

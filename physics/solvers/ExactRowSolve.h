@@ -36,6 +36,8 @@ class ExactRowSolve {
 
  private:
   void assemble(std::span<const Row<D>> rows, std::span<const Body<D>> bodies);
+  bool solveWithBounds(std::span<const Row<D>> rows, const Eigen::VectorXd& residual, const std::vector<double>& lower,
+                       const std::vector<double>& upper, std::vector<double>& lambda);
 
   // Per body, the rows acting on it (bodies that move only); rebuilt each solve.
   std::vector<std::vector<int>> rowsOfBody_;

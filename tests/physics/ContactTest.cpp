@@ -181,5 +181,46 @@ TEST(Contact, BoxRestsFlatOnItsCorners) {
   EXPECT_GT((b.rotation * V3::UnitY()).y(), 0.9999);
 }
 
+// 2D boxes stacked on a static box: box against box contacts (face clipping) hold the
+// stack at rest, each box its own height above the last, carrying the weight above it.
+// Under the solvers that keep the position correction out of the stored impulse (soft
+// step's relax pass, position projection, the exact solve); Gauss-Seidel with Baumgarte
+// and warm starting, and XPBD's velocity form, leave the 5-box stack rocking at
+// centimetres per second (the README's contact table).
+TEST(Contact, BoxesStackIn2D) {
+  for (const std::string solver : {"soft-step", "position-projection", "direct"}) {
+    SCOPED_TRACE(solver);
+    World<2> world(contactSettings<2>(solver, 10, 4));
+    testing::addBody<2>(world, "ground", Shape<2>::box(V2(5, 0.5)), V2(0, -0.5), 0.0);
+    std::vector<int> boxes;
+    for (int i = 0; i < 5; ++i) {
+      boxes.push_back(testing::addBody<2>(world, "box" + std::to_string(i), Shape<2>::box(V2(0.5, 0.25)),
+                                          V2(0.02 * i, 0.25 + 0.52 * i), 2.0));
+    }
+    for (int step = 0; step < 240; ++step) world.step();
+    for (int i = 0; i < 5; ++i) {
+      const Body<2>& b = world.bodies()[size_t(boxes[size_t(i)])];
+      EXPECT_NEAR(b.position.y(), 0.25 + 0.5 * i, 0.005 * (i + 1)) << "box " << i;
+      EXPECT_LT(b.linearVelocity.norm() + std::abs(b.angularVelocity), 1e-3) << "box " << i;
+      EXPECT_NEAR(b.rotation, 0.0, 1e-3);
+    }
+  }
+}
+
+// A box dropped corner first onto another lands flat on its face.
+TEST(Contact, TiltedBoxLandsFlatIn2D) {
+  World<2> world(contactSettings<2>("soft-step"));
+  testing::addBody<2>(world, "ground", Shape<2>::box(V2(5, 0.5)), V2(0, -0.5), 0.0);
+  const int box = testing::addBody<2>(world, "box", Shape<2>::box(V2(0.4, 0.2)), V2(0, 1.5), 1.0);
+  world.bodies()[size_t(box)].rotation = 0.6;
+  for (int step = 0; step < 300; ++step) world.step();
+  const Body<2>& b = world.bodies()[size_t(box)];
+  const double quarterTurns = b.rotation / (0.5 * 3.14159265358979323846);
+  EXPECT_NEAR(quarterTurns, std::round(quarterTurns), 2e-3);  // on a face
+  const double height = std::abs(std::cos(b.rotation)) * 0.2 + std::abs(std::sin(b.rotation)) * 0.4;
+  EXPECT_NEAR(b.position.y(), height, 0.006);
+  EXPECT_EQ(world.contacts().size(), 2u);
+}
+
 }  // namespace
 }  // namespace tether

@@ -232,8 +232,8 @@ void addContacts(render::DrawList& list, const World<D>& world, const Scale& sca
     Vec3 p = toVec3(b.worldPoint(contact->anchorB()));
     if constexpr (D == 2) p.z() = scale.frontZ;
     const Vec3 n = toVec3(contact->normal());
-    list.frontSpheres.push_back({p, 1.5f * scale.rod, contactColour});
-    list.frontTubes.push_back({p, p + 10.0f * scale.rod * n, 0.5f * scale.rod, contactColour, false});
+    list.frontSpheres.push_back({p, 1.2f * scale.rod, contactColour});
+    list.frontTubes.push_back({p, p + 5.0f * scale.rod * n, 0.4f * scale.rod, contactColour, false});
   }
 }
 

@@ -26,6 +26,10 @@ class OrientationConstraint final : public Constraint<D> {
 
   const char* typeName() const override { return "orientation"; }
   int rowCount() const override { return S::angularDimension; }
+  // Soft, its C is the twist it carries (like a spring's stretch), not an error.
+  double positionError(std::span<const Body<D>> bodies) const override {
+    return hertz_ > 0.0 ? 0.0 : Constraint<D>::positionError(bodies);
+  }
   void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const override {
     Row<D> blank;
     this->startRow(blank);

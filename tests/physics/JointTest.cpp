@@ -9,7 +9,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "physics/constraints/BallSocketConstraint.h"
 #include "physics/constraints/HingeConstraint.h"
+#include "physics/constraints/OrientationConstraint.h"
 #include "physics/constraints/PrismaticConstraint.h"
 #include "physics/constraints/WeldConstraint.h"
 #include "tests/support/SceneFiles.h"
@@ -235,6 +237,44 @@ TEST(Weld, CantileverHoldsItsShape) {
   const double weldedTip = build(true), hingedTip = build(false);
   EXPECT_GT(weldedTip, -1e-3);
   EXPECT_LT(hingedTip, -2.0);   // the same planks on hinges hang down
+}
+
+// The orientation constraint between links (the tutorial's first further-work item):
+// ten planks in a row joined by ball-and-socket joints on their common axis, no gravity,
+// the middle one spun about that axis. Point joints on the axis carry no torque about
+// it, so without orientation constraints the spin stays in the middle plank, exactly;
+// with rigid orientation constraints the row turns as one body, each plank at
+// omega0 / 10 (angular momentum about the axis is conserved, I the same for each).
+TEST(Orientation, SpreadsATwistAlongTheLinks) {
+  auto spin = [](bool oriented) {
+    auto settings = testing::settingsWith<3>(Eigen::Vector3d::Zero(), 1.0 / 60.0, 30, 0.2, true, 2);
+    settings.solver.type = "direct";
+    World<3> world(settings);
+    std::vector<int> planks;
+    for (int i = 0; i < 10; ++i) {
+      planks.push_back(testing::addBody<3>(world, "plank" + std::to_string(i), Shape<3>::box(Eigen::Vector3d(0.2, 0.025, 0.5)),
+                                           Eigen::Vector3d(0.4 * i, 0, 0), 2.0));
+    }
+    for (int i = 0; i + 1 < 10; ++i) {
+      world.addConstraint(std::make_unique<BallSocketConstraint<3>>("joint" + std::to_string(i), planks[size_t(i)],
+                                                                    planks[size_t(i + 1)], Eigen::Vector3d(0.2, 0, 0),
+                                                                    Eigen::Vector3d(-0.2, 0, 0)));
+      if (oriented) {
+        world.addConstraint(std::make_unique<OrientationConstraint<3>>("twist" + std::to_string(i), world.bodies(),
+                                                                       planks[size_t(i)], planks[size_t(i + 1)], 0.0, 0.0));
+      }
+    }
+    world.bodies()[size_t(planks[5])].angularVelocity = Eigen::Vector3d(3.0, 0, 0);
+    for (int step = 0; step < 30; ++step) world.step();
+    std::vector<double> omega;
+    for (int p : planks) omega.push_back(world.bodies()[size_t(p)].angularVelocity.x());
+    return omega;
+  };
+  const std::vector<double> loose = spin(false), oriented = spin(true);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(loose[size_t(i)], i == 5 ? 3.0 : 0.0) << "plank " << i;
+    EXPECT_NEAR(oriented[size_t(i)], 0.3, 1e-6) << "plank " << i;
+  }
 }
 
 }  // namespace

@@ -100,6 +100,27 @@ TEST(GoldenImage, SolverPanel) {
   expectMatchesGolden(frame, "solver_panel");
 }
 
+// The demos as the README shows them: the ninja rope mid-swing, wrapped round the
+// girder's corner (step 147, t = 2.45 s, replayed from its timeline), and the loaded
+// bridge with its crate resting in the planks' V (step 180, t = 3 s).
+TEST(GoldenImage, NinjaRopeMidSwing) {
+  SnapshotOptions options;
+  options.scene = "ninja_rope";
+  options.step = 147;
+  options.frame.size = "960x540";
+  options.frame.overlay = "text";
+  expectMatchesGolden(takeSnapshot(options), "ninja_rope_mid_swing");
+}
+
+TEST(GoldenImage, LoadedBridge) {
+  SnapshotOptions options;
+  options.scene = "crate_bridge";
+  options.step = 180;
+  options.frame.size = "960x540";
+  options.frame.overlay = "text";
+  expectMatchesGolden(takeSnapshot(options), "loaded_bridge");
+}
+
 // The golden comparison is not blind: a changed scene fails it.
 TEST(GoldenImage, ADifferentMomentDoesNotMatch) {
   const Snapshot later = renderScene("primitives_2d.json", 45);

@@ -63,6 +63,8 @@ struct Row {
   double softness = 0.0;      // gamma in J v + b + gamma lambda = 0 (springs; 0: rigid)
   double hertz = 0.0;         // a spring row's stiffness and damping, turned into
   double dampingRatio = 0.0;  //   softness and bias for the substep
+  double stiffness = 0.0;     // or given directly: k (N/m) and c (N s/m)
+  double damping = 0.0;
   double targetSpeed = 0.0;   // Motor rows: J v driven to this speed
   double bounce = 0.0;        // contact normals: separating speed wanted (restitution)
   double rate = 0.0;          // a moving target, dC/dt = J v - rate (a rope reeling at dL/dt)

@@ -382,10 +382,25 @@ class SceneBuilder {
       constraint = std::make_unique<RopeConstraint<D>>(name, a, b, anchorA, anchorB,
                                                        lengthField("max_length"));
     } else if (type == "spring") {
+      // hertz (+ damping_ratio), or stiffness (+ damping): exactly one of hertz, stiffness.
+      typename SpringConstraint<D>::Stiffness stiffness;
       const auto hertz = fields.positive("hertz");
-      if (!hertz) fields.fail("hertz", "missing; expected the spring's frequency, a positive number of hertz");
-      constraint = std::make_unique<SpringConstraint<D>>(name, a, b, anchorA, anchorB, lengthField("length"), *hertz,
-                                                         fields.nonNegative("damping_ratio").value_or(0.0));
+      const auto k = fields.positive("stiffness");
+      if (hertz.has_value() == k.has_value()) {
+        fields.fail(hertz ? "stiffness" : "hertz",
+                    hertz ? "give hertz or stiffness, not both"
+                          : "missing; expected the spring's frequency (hertz, a positive number) or its stiffness (N/m)");
+      }
+      if (hertz) {
+        stiffness.hertz = *hertz;
+        stiffness.dampingRatio = fields.nonNegative("damping_ratio").value_or(0.0);
+        if (fields.has("damping")) fields.fail("damping", "with hertz, give damping_ratio (damping goes with stiffness)");
+      } else {
+        stiffness.stiffness = *k;
+        stiffness.damping = fields.nonNegative("damping").value_or(0.0);
+        if (fields.has("damping_ratio")) fields.fail("damping_ratio", "with stiffness, give damping in N s/m");
+      }
+      constraint = std::make_unique<SpringConstraint<D>>(name, a, b, anchorA, anchorB, lengthField("length"), stiffness);
     } else if (type == "hinge") {
       if (D == 2 && fields.has("axis")) fields.fail("axis", "a 2D hinge turns about z; give no axis");
       const Vec axis = readAxis(fields, "axis", Vec(Vec::Unit(D - 1)), D == 3);

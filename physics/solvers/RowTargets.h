@@ -10,7 +10,8 @@
 //             a1 = 2 zeta + h omega,  a2 = h omega a1
 //             gamma = K / a2,  b = (omega / a1) C,  effective mass = 1 / (K + gamma)
 //             which is the implicit Euler step of a spring k = m omega^2 with damper
-//             c = 2 m zeta omega on the row's effective mass m = 1 / K
+//             c = 2 m zeta omega on the row's effective mass m = 1 / K; given k and c
+//             directly instead: gamma = 1 / (h (c + h k)), b = k C / (c + h k)
 //   Rate      a target that moves (a rope reeling in: L changes at dL/dt = rate):
 //             dC/dt = J v - rate, so b -= rate under every stabilisation
 //   Bounce    a contact closing at speed v_n > threshold: J v -> e |v_n| (Newton's
@@ -40,6 +41,13 @@ void applyRowTargets(std::span<Row<D>> rows, double h) {
       const double a2 = h * omega * a1;
       row.softness = K / a2;
       row.bias = omega / a1 * row.C;
+      row.effectiveMass = 1.0 / (K + row.softness);
+      row.keepsBias = true;
+    } else if (row.stiffness > 0.0 && row.effectiveMass > 0.0) {
+      const double K = 1.0 / row.effectiveMass;
+      const double k = row.stiffness, c = row.damping;
+      row.softness = 1.0 / (h * (c + h * k));
+      row.bias = k * row.C / (c + h * k);
       row.effectiveMass = 1.0 / (K + row.softness);
       row.keepsBias = true;
     } else if (row.bounce > 0.0 && row.C + row.targetSpeed * h <= 0.0) {  // closes this substep

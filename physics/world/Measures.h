@@ -21,7 +21,8 @@ double maxVelocityResidual(const World<D>& world);
 template <int D>
 double kineticEnergy(const World<D>& world);
 
-// Sum over moving bodies of -m g . x (joules; zero at the origin).
+// Sum over moving bodies of -m g . x (joules; zero at the origin), plus the energy the
+// soft rows of springs and soft orientation constraints store, 1/2 k C^2.
 template <int D>
 double potentialEnergy(const World<D>& world);
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "physics/world/Measures.h"
 #include "tests/support/SceneFiles.h"
 
@@ -62,6 +65,64 @@ TEST(HardCases, LoadedChainCarriesTheWeightBelowEachRod) {
   }
   EXPECT_DOUBLE_EQ(massBelow, 110.0);
   EXPECT_LT(constraintErrors(world).max, 1e-5);  // 0.002 % of a link
+}
+
+// HARD_CASES 11: undamped springs of 5 to 480 Hz stepped at 60 Hz. Implicit soft rows
+// cannot gain energy whatever the stiffness (unconditionally stable); they pay with
+// numerical damping: each step shrinks the phase-space area by 1 / (1 + h^2 omega^2),
+// 0.79 even for the 5 Hz spring, so after 4 s every spring has stopped.
+TEST(HardCases, StiffSpringsNeverGainEnergy) {
+  for (const std::string solver : {"gauss-seidel", "soft-step", "xpbd", "direct"}) {
+    SCOPED_TRACE(solver);
+    Scene scene = testing::loadBuiltinScene("stiff_springs");
+    auto& world = std::get<World<2>>(scene.world);
+    auto settings = world.settings();
+    settings.solver.type = solver;
+    world.setSettings(settings);
+    double previous = kineticEnergy(world) + potentialEnergy(world);
+    const double start = previous;
+    for (int step = 0; step < 240; ++step) {
+      world.step();
+      const double energy = kineticEnergy(world) + potentialEnergy(world);
+      ASSERT_LE(energy, previous * (1.0 + 1e-9) + 1e-12) << "step " << step;
+      previous = energy;
+    }
+    EXPECT_LT(previous, 1e-3 * start);  // damped out
+  }
+}
+
+// HARD_CASES 15: springs in series, stiffness alternating 1e3 and 1e6 N/m. Stable, no
+// energy gained, and the masses end at the static deflection of springs in series
+// (solved by hand: T_i - T_(i+1) = m g with T_i = k_i (stretch of spring i)).
+TEST(HardCases, SpringRatioSettlesAtTheStaticDeflection) {
+  const double expected[6] = {5.970570000000157, 4.970550380000156, 3.9607403800002228, 2.9607403800002228, 1.9705503800000703, 0.9705700000000703};
+  Scene scene = testing::loadBuiltinScene("spring_ratio");
+  auto& world = std::get<World<2>>(scene.world);
+  const double start = kineticEnergy(world) + potentialEnergy(world);
+  double highest = start;
+  for (int step = 0; step < 600; ++step) {
+    world.step();
+    highest = std::max(highest, kineticEnergy(world) + potentialEnergy(world));
+  }
+  EXPECT_LE(highest, start + 1e-9 * std::abs(start));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(world.bodies()[size_t(world.findBody("mass" + std::to_string(i + 1)))].position.y(), expected[i], 2e-3)
+        << "mass" << i + 1;
+  }
+}
+
+// HARD_CASES 16: 20 welded links in a wall. A rigid rod does not droop: the exact solve
+// holds the tip within a millimetre of level (the scene's Gauss-Seidel at 8 iterations
+// does not; the README's table).
+TEST(HardCases, WeldCantileverDoesNotDroopUnderTheExactSolver) {
+  Scene scene = testing::loadBuiltinScene("weld_cantilever");
+  auto& world = std::get<World<2>>(scene.world);
+  auto settings = world.settings();
+  settings.solver.type = "direct";
+  world.setSettings(settings);
+  for (int step = 0; step < 300; ++step) world.step();
+  EXPECT_NEAR(world.bodies()[size_t(world.findBody("link20"))].position.y(), 0.0, 1e-3);
+  EXPECT_LT(constraintErrors(world).max, 1e-6);
 }
 
 }  // namespace

@@ -38,7 +38,12 @@ int listCommand() {
     try {
       const Scene scene = loadScene(readTextFile(path), path);
       const auto [bodies, constraints] = std::visit(
-          [](const auto& world) { return std::make_pair(world.bodies().size(), world.constraints().size()); },
+          [](const auto& world) {
+            // The scene's own bodies: not a controller's helpers (the ninja rope's pivot).
+            const auto bodies = std::count_if(world.bodies().begin(), world.bodies().end(),
+                                              [](const auto& body) { return !body.helper; });
+            return std::make_pair(size_t(bodies), world.constraints().size());
+          },
           scene.world);
       std::ostringstream size;
       size << scene.info.dimension << "D, " << bodies << " bodies, " << constraints << " constraints";

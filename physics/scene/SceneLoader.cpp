@@ -506,7 +506,8 @@ class SceneBuilder {
     if (what == "fire") {
       action.kind = NinjaRopeAction::Kind::Fire;
       const auto aim = a.vector<2>("aim");
-      if (!aim || !(aim->norm() > 0.0)) a.fail("aim", "missing; expected a direction [x, y], not [0, 0]");
+      if (!aim) a.fail("aim", "missing; expected a direction [x, y]");
+      if (!(aim->norm() > 0.0)) a.failValue("aim", "a direction [x, y], not [0, 0]", *a.find("aim"));
       action.direction = *aim;
     } else if (what == "release") {
       action.kind = NinjaRopeAction::Kind::Release;

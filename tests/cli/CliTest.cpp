@@ -98,6 +98,11 @@ const BadScene badScenes[] = {
     {"hinge_limits_reversed.json", "constraints[0].upper_angle"},
     {"spring_without_hertz.json", "constraints[0].hertz"},
     {"moving_plane.json", "bodies[0].shape"},
+    {"ninja_unknown_action.json", "ninja_rope.actions[0].do"},
+    {"ninja_in_3d.json", "ninja_rope"},
+    {"ninja_fire_without_aim.json", "ninja_rope.actions[0].aim"},
+    {"spring_hertz_and_stiffness.json", "constraints[0].stiffness"},
+    {"prismatic_without_axis_3d.json", "constraints[0].axis"},
     {"unknown_body_name.json", "constraints[0].b"},
     {"constraint_to_itself.json", "constraints[0].b"},
     {"two_static_bodies.json", "constraints[0]"},
@@ -333,6 +338,28 @@ TEST_F(Cli, TraceHasALinePerRowPerIteration) {
   r = run("run seed_rope_bridge --steps 10 --trace-steps 4:5 --trace-constraints rod2,rod7 --trace " + trace.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lineCount(readAll(trace)), 1 + 2 * 10 * 2);
+}
+
+// Contacts are rows too: the trace names them as they come ("contact platform/crate"),
+// and a contact's normal row only pushes (lambda >= 0).
+TEST_F(Cli, TraceNamesContactRows) {
+  const fs::path trace = dir_ / "trace.csv";
+  Result r = run("run lift --steps 3 --trace " + trace.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(readAll(trace));
+  std::string line;
+  std::getline(lines, line);  // header
+  int contactNormals = 0;
+  while (std::getline(lines, line)) {
+    if (line.find("contact platform/crate,0,") == std::string::npos) continue;
+    ++contactNormals;
+    // lambda is the 11th column
+    std::istringstream fields(line);
+    std::string field;
+    for (int k = 0; k < 11; ++k) std::getline(fields, field, ',');
+    EXPECT_GE(std::stod(field), 0.0) << line;
+  }
+  EXPECT_GT(contactNormals, 0);
 }
 
 TEST_F(Cli, TraceFiltersAreChecked) {

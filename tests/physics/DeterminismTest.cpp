@@ -28,7 +28,7 @@ bool bitIdentical(const World<D>& a, const World<D>& b) {
 }
 
 TEST(Determinism, SameRunTwiceIsBitIdentical) {
-  for (const char* id : {"hanging_chain", "seed_rope_bridge"}) {
+  for (const char* id : {"hanging_chain", "seed_rope_bridge", "ninja_rope", "crate_bridge", "newtons_cradle"}) {
     Scene first = testing::loadBuiltinScene(id);
     Scene second = testing::loadBuiltinScene(id);
     std::visit(
@@ -72,7 +72,7 @@ class CountingSink final : public TraceSink {
 };
 
 TEST(Determinism, TracingChangesNothing) {
-  for (const char* id : {"hanging_chain", "ninja_rope_swing"}) {
+  for (const char* id : {"hanging_chain", "ninja_rope_swing", "ninja_rope", "lift"}) {
     Scene plain = testing::loadBuiltinScene(id);
     Scene traced = testing::loadBuiltinScene(id);
     World<2>& a = std::get<World<2>>(plain.world);
@@ -85,7 +85,12 @@ TEST(Determinism, TracingChangesNothing) {
     }
     EXPECT_TRUE(bitIdentical(a, b)) << id;
     const auto& s = b.settings().solver;
-    EXPECT_EQ(sink.records, 120L * s.substeps * s.iterations * long(b.rows().size())) << id;
+    // One record per row per iteration (where the rows stay the same: no contacts coming
+    // and going, no relax pass reporting too).
+    if (!b.settings().contacts && s.type != "soft-step") {
+      EXPECT_EQ(sink.records, 120L * s.substeps * s.iterations * long(b.rows().size())) << id;
+    }
+    EXPECT_GT(sink.records, 0) << id;
   }
 }
 
@@ -93,9 +98,11 @@ TEST(Determinism, TracingChangesNothing) {
 // One iteration or one substep at a time, as the solver panel steps, ends exactly where
 // whole steps end.
 TEST(Determinism, IterationByIterationAndSubstepBySubstepEqualStep) {
-  for (int mode = 0; mode < 2; ++mode) {
-    Scene stepped = testing::loadBuiltinScene("ninja_rope_swing");
-    Scene inside = testing::loadBuiltinScene("ninja_rope_swing");
+  for (int mode = 0; mode < 4; ++mode) {
+    // ninja_rope: controllers and contacts run at the start of the step whichever way it is stepped.
+    const char* id = mode < 2 ? "ninja_rope_swing" : "ninja_rope";
+    Scene stepped = testing::loadBuiltinScene(id);
+    Scene inside = testing::loadBuiltinScene(id);
     World<2>& a = std::get<World<2>>(stepped.world);
     World<2>& b = std::get<World<2>>(inside.world);
     auto settings = a.settings();
@@ -106,14 +113,15 @@ TEST(Determinism, IterationByIterationAndSubstepBySubstepEqualStep) {
     for (int i = 0; i < 50; ++i) {
       a.step();
       do {
-        if (mode == 0) b.advanceIteration();
+        if (mode % 2 == 0) b.advanceIteration();
         else b.advanceSubstep();
         ++calls;
       } while (!b.atStepStart());
     }
-    EXPECT_TRUE(bitIdentical(a, b)) << (mode == 0 ? "iterations" : "substeps");
-    const long expected = mode == 0 ? 50L * 3 * (settings.solver.iterations + 1) : 50L * 3;
-    EXPECT_EQ(calls, expected);  // each substep: its iterations, then the positions and impulses
+    EXPECT_TRUE(bitIdentical(a, b)) << id << (mode % 2 == 0 ? " iterations" : " substeps");
+    const long expected = mode % 2 == 0 ? 50L * 3 * (settings.solver.iterations + 1 + a.solver().relaxIterations(settings.solver) +
+                                                  a.solver().positionIterations(settings.solver)) : 50L * 3;
+    EXPECT_EQ(calls, expected);  // each substep: its iterations, relax and position iterations, then the impulses
   }
 }
 

@@ -62,13 +62,32 @@ TEST(BuiltinScenes, ReadmeSceneExampleLoads) {
   // The example scene in the README's "Scene files in brief" must stay a valid scene.
   const std::string readme = testing::readFile(std::string(TETHER_ASSET_DIR) + "/../README.md");
   const std::string open = "```json\n";
-  const size_t start = readme.find(open);
+  const size_t start = readme.find(open, readme.find("## Scene files in brief"));
   ASSERT_NE(start, std::string::npos);
   const size_t end = readme.find("```", start + open.size());
   const Scene scene = loadScene(readme.substr(start + open.size(), end - start - open.size()), "README.md");
   const World<2>& world = std::get<World<2>>(scene.world);
   EXPECT_EQ(world.bodies().size(), 3u);
   EXPECT_EQ(world.constraints().size(), 3u);
+}
+
+// The ninja rope timeline shown in the README's Demos section: put in place of the
+// built-in scene's own, it must load and its actions must run.
+TEST(BuiltinScenes, ReadmeNinjaRopeTimelineLoads) {
+  const std::string readme = testing::readFile(std::string(TETHER_ASSET_DIR) + "/../README.md");
+  const std::string open = "```json\n\"ninja_rope\": {";
+  const size_t start = readme.find(open);
+  ASSERT_NE(start, std::string::npos);
+  const size_t end = readme.find("```", start + open.size());
+  const std::string fragment = readme.substr(start + 8, end - start - 8);  // after "```json\n"
+  std::string scene = testing::readFile(testing::builtinScenePath("ninja_rope"));
+  const size_t from = scene.find("\"ninja_rope\": {");
+  ASSERT_NE(from, std::string::npos);
+  scene = scene.substr(0, from) + fragment + "\n}\n";  // ninja_rope is the scene's last field
+  Scene loaded = loadScene(scene, "README.md (ninja rope timeline)");
+  auto& world = std::get<World<2>>(loaded.world);
+  for (int step = 0; step < 120; ++step) world.step();
+  EXPECT_TRUE(world.isFinite());
 }
 
 }  // namespace

@@ -65,10 +65,12 @@ TEST(Catenary, ExactSolutionIsConsistent) {
 // solver: the scene's own when empty; tolerance: of the rest shape, in rod lengths.
 // startAtRest: place the links on the exact catenary at rest first (then the run checks
 // that the solver keeps the exact equilibrium rather than finds it).
+template <int D>
 void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, const std::string& solver = "",
                                     double tolerance = 1e-7, int substeps = 0, bool startAtRest = false) {
   Scene scene = testing::loadBuiltinScene(sceneId);
-  World<3>& world = std::get<World<3>>(scene.world);
+  World<D>& world = std::get<World<D>>(scene.world);
+  using Vec = typename Space<D>::Vec;
   if (!solver.empty()) {
     auto settings = world.settings();
     settings.solver.type = solver;
@@ -83,19 +85,19 @@ void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, 
   ASSERT_GE(start, 0);
   ASSERT_GE(end, 0);
   const int links = int(world.constraints().size()) - 1;
-  const double rodLength = dynamic_cast<const DistanceConstraint<3>&>(*world.constraints()[0]).length();
-  const Eigen::Vector3d origin = bodies[start].position;
-  const Eigen::Vector3d spanDirection = (bodies[end].position - origin).normalized();
+  const double rodLength = dynamic_cast<const DistanceConstraint<D>&>(*world.constraints()[0]).length();
+  const Vec origin = bodies[start].position;
+  const Vec spanDirection = (bodies[end].position - origin).normalized();
   const double span = (bodies[end].position - origin).norm();
   const double linkMass = 1.0 / bodies[world.findBody("link1")].inverseMass;
   const double g = world.settings().gravity.norm();
   ASSERT_NEAR(spanDirection.dot(world.settings().gravity), 0.0, 1e-12) << "a level bridge";
 
   const Catenary exact = exactDiscreteCatenary(links, linkMass * g, rodLength, span);
-  const Eigen::Vector3d down = world.settings().gravity.normalized();
+  const Vec down = world.settings().gravity.normalized();
   if (startAtRest) {
     for (int i = 1; i <= links; ++i) {
-      Body<3>& link = world.bodies()[size_t(world.findBody("link" + std::to_string(i)))];
+      Body<D>& link = world.bodies()[size_t(world.findBody("link" + std::to_string(i)))];
       link.position = origin + exact.nodes[size_t(i)].x() * spanDirection - exact.nodes[size_t(i)].y() * down;
       link.linearVelocity.setZero();
     }
@@ -105,7 +107,7 @@ void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, 
 
   double worst = 0;
   for (int i = 1; i <= links; ++i) {
-    const Eigen::Vector3d p = bodies[world.findBody("link" + std::to_string(i))].position - origin;
+    const Vec p = bodies[world.findBody("link" + std::to_string(i))].position - origin;
     const Eigen::Vector2d inPlane(p.dot(spanDirection), -p.dot(down));
     EXPECT_NEAR((p - inPlane.x() * spanDirection + inPlane.y() * down).norm(), 0.0, 1e-9) << "stays in its plane";
     worst = std::max(worst, (inPlane - exact.nodes[size_t(i)]).norm());
@@ -116,7 +118,7 @@ void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, 
   // At rest each rod's impulse per step is its tension times dt; the horizontal part of
   // the first rod's tension is H.
   const auto& rod1 = *world.constraints()[0];
-  const Eigen::Vector3d direction = (bodies[world.findBody("link1")].position - origin).normalized();
+  const Vec direction = (bodies[world.findBody("link1")].position - origin).normalized();
   const double tension = -rod1.lastStepImpulse()[0] / world.settings().dt;
   EXPECT_NEAR(tension * direction.dot(spanDirection), exact.horizontalTension,
               std::max(1e-6, tolerance) * exact.horizontalTension) << sceneId << " " << solver;
@@ -124,13 +126,13 @@ void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, 
 
 TEST(Catenary, SeedRopeBridgeSettlesIntoExactCatenary) {
   // The tutorial's own numbers: inverse mass 5, rods of 30, ends 240 apart, 120 Hz.
-  checkBridgeSettlesIntoCatenary("seed_rope_bridge", 120.0);
+  checkBridgeSettlesIntoCatenary<3>("seed_rope_bridge", 120.0);
 }
 
 // The direct solver: its rest shape is the exact catenary to 1e-6 of the rod length.
 TEST(Catenary, DirectSolverSettlesIntoExactCatenary) {
-  checkBridgeSettlesIntoCatenary("rope_bridge_si", 120.0, "direct", 1e-6);
-  checkBridgeSettlesIntoCatenary("seed_rope_bridge", 120.0, "direct", 1e-6);
+  checkBridgeSettlesIntoCatenary<3>("rope_bridge_si", 120.0, "direct", 1e-6);
+  checkBridgeSettlesIntoCatenary<3>("seed_rope_bridge", 120.0, "direct", 1e-6);
 }
 
 // XPBD with zero compliance and small steps (100 substeps, one iteration each) holds the
@@ -139,13 +141,18 @@ TEST(Catenary, DirectSolverSettlesIntoExactCatenary) {
 // gravity's h^2 g). Settling from the straight start takes the same answer (2.4e-6 of a
 // rod after 120 s; 6e-5 at 20 substeps), in 40 times the time.
 TEST(Catenary, XpbdWithSmallStepsHoldsTheExactCatenary) {
-  checkBridgeSettlesIntoCatenary("rope_bridge_si", 3.0, "xpbd", 5e-6, 100, true);
-  checkBridgeSettlesIntoCatenary("rope_bridge_si", 3.0, "direct", 1e-9, 0, true);
+  checkBridgeSettlesIntoCatenary<3>("rope_bridge_si", 3.0, "xpbd", 5e-6, 100, true);
+  checkBridgeSettlesIntoCatenary<3>("rope_bridge_si", 3.0, "direct", 1e-9, 0, true);
 }
 
 TEST(Catenary, SiRopeBridgeSettlesIntoExactCatenary) {
   // Other numbers: 0.2 kg, rods of 3 m, ends 24 m apart, 60 Hz.
-  checkBridgeSettlesIntoCatenary("rope_bridge_si", 120.0);
+  checkBridgeSettlesIntoCatenary<3>("rope_bridge_si", 120.0);
+}
+
+TEST(Catenary, TwoDimensionalSiRopeBridgeSettlesIntoExactCatenary) {
+  // The same bridge in 2D: the same catenary.
+  checkBridgeSettlesIntoCatenary<2>("rope_bridge_2d", 120.0);
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ TEST(Hinge, LowerLimitHoldsIn2D) {
   drive.lower = -0.3;
   drive.upper = 1.0;
   auto& hinge = dynamic_cast<HingeConstraint<2>&>(world.addConstraint(std::make_unique<HingeConstraint<2>>(
-      "hinge", world.bodies(), post, door, Eigen::Vector2d::Zero(), Eigen::Vector2d(-0.5, 0), Eigen::Vector2d::UnitZ().head<2>(), drive)));
+      "hinge", world.bodies(), post, door, Eigen::Vector2d::Zero(), Eigen::Vector2d(-0.5, 0), Eigen::Vector2d::UnitX(), drive)));
   double lowest = 0.0;
   for (int step = 0; step < 120; ++step) {
     world.step();

@@ -205,20 +205,18 @@ void addConstraint(render::DrawList& list, const World<D>& world, const Constrai
 
 // The segments of a wrapped ninja rope between its pivots (the free segment, last pivot
 // to the worm, is the rope constraint and is drawn with the others), and its pivots.
-void addNinjaRopes(render::DrawList& list, const World<2>& world, const Scale& scale) {
-  for (const auto& controller : world.controllers()) {
-    const auto* rope = dynamic_cast<const NinjaRope*>(controller.get());
-    if (!rope || !rope->attached()) continue;
-    const auto& pivots = rope->pivots();
-    for (size_t k = 0; k < pivots.size(); ++k) {
-      Vec3 p = toVec3(pivots[k]);
-      p.z() = scale.frontZ;
-      list.spheres.push_back({p, 1.4f * 0.6f * scale.rod * (k == 0 ? 2.0f : 1.0f), anchorColour});
-      if (k + 1 < pivots.size()) {
-        Vec3 q = toVec3(pivots[k + 1]);
-        q.z() = scale.frontZ;
-        list.tubes.push_back({p, q, 0.6f * scale.rod, ropeColour, true});
-      }
+void addNinjaRope(render::DrawList& list, const World<2>& world, const Scale& scale) {
+  const NinjaRope* rope = findNinjaRope(world);
+  if (!rope || !rope->attached()) return;
+  const auto& pivots = rope->pivots();
+  for (size_t k = 0; k < pivots.size(); ++k) {
+    Vec3 p = toVec3(pivots[k]);
+    p.z() = scale.frontZ;
+    list.spheres.push_back({p, 1.4f * 0.6f * scale.rod * (k == 0 ? 2.0f : 1.0f), anchorColour});
+    if (k + 1 < pivots.size()) {
+      Vec3 q = toVec3(pivots[k + 1]);
+      q.z() = scale.frontZ;
+      list.tubes.push_back({p, q, 0.6f * scale.rod, ropeColour, true});
     }
   }
 }
@@ -303,7 +301,7 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   for (const Body<D>& body : world.bodies()) {
     if (!body.helper) addBody(list, body, scale);
   }
-  if constexpr (D == 2) addNinjaRopes(list, world, scale);
+  if constexpr (D == 2) addNinjaRope(list, world, scale);
   addContacts(list, world, scale);
 
   const auto& constraints = world.constraints();

@@ -33,7 +33,9 @@ void SolverLab::record(const TracePoint& where, const RowIterationRecord& row) {
   if (where.step != where_.step || where.substep != where_.substep) {
     records_.clear();
     iterationOfRecord_.clear();
-    nameRows_();
+    // Contacts come and go between steps: the rows are named again for each new step.
+    if (where.step != where_.step) nameRows_();
+    else std::fill(latestOfRow_.begin(), latestOfRow_.end(), -1);
   }
   where_ = where;
   latestOfRow_[size_t(row.row)] = int(records_.size());

@@ -14,7 +14,7 @@ namespace tether::sandbox {
 class SolverLab final : public TraceSink {
  public:
   // Names the rows after the world's constraints and attaches the lab as its sink. Rows
-  // are named again at every new substep, as contacts come and go.
+  // are named again at every new step, as contacts come and go.
   template <int D>
   void attach(World<D>& world);
 

@@ -126,15 +126,8 @@ class ViewSession {
     if (input.stepOnce) ++controls_.stepRequests;
     if (input.restart) controls_.restartRequested = true;
     if (auto* world = std::get_if<World<2>>(&scene_->world)) {
-      if (NinjaRope* rope = ninjaRope(*world)) steerRope(*world, *rope, input);
+      if (NinjaRope* rope = findNinjaRope(*world)) steerRope(*world, *rope, input);
     }
-  }
-
-  static NinjaRope* ninjaRope(World<2>& world) {
-    for (const auto& controller : world.controllers()) {
-      if (auto* rope = dynamic_cast<NinjaRope*>(controller.get())) return rope;
-    }
-    return nullptr;
   }
 
   // The ninja rope by keyboard, as in Worms: A / D swing (or roll along the ground),
@@ -164,7 +157,7 @@ class ViewSession {
   // The aim, drawn from the worm as a short line while the rope is not hooked.
   void addAim(render::DrawList& list) {
     auto* world = std::get_if<World<2>>(&scene_->world);
-    NinjaRope* rope = world ? ninjaRope(*world) : nullptr;
+    NinjaRope* rope = world ? findNinjaRope(*world) : nullptr;
     if (!rope || rope->attached()) return;
     const Body<2>& worm = world->bodies()[size_t(rope->worm())];
     const Eigen::Vector2d from = worm.position, to = from + 1.5 * aimDirection();
@@ -268,7 +261,7 @@ class ViewSession {
     s.sceneId = sceneId_;
     s.dimension = scene_->info.dimension;
     s.message = message_;
-    if (auto* world = std::get_if<World<2>>(&scene_->world); world && ninjaRope(*world)) {
+    if (auto* world = std::get_if<World<2>>(&scene_->world); world && findNinjaRope(*world)) {
       s.keys = "Ninja rope: A / D swing, W / Q reel in / out, up / down arrows aim, F fire or let go";
     }
     std::visit(

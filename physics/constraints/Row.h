@@ -82,6 +82,13 @@ double rowVelocityError(const Row<D>& row, double jv) {
   return jv + row.bias + row.softness * row.lambda;
 }
 
+// Rows whose velocity target is their own (RowTargets.h), not a position correction:
+// motors and springs. Solvers neither soften them nor project them.
+template <int D>
+bool setsItsOwnTarget(const Row<D>& row) {
+  return row.kind == RowKind::Motor || row.hertz > 0.0 || row.stiffness > 0.0;
+}
+
 // A friction row's bounds follow its contact's normal impulse (Coulomb's cone, one
 // direction at a time): -mu lambda_n <= lambda_t <= mu lambda_n.
 template <int D>

@@ -162,4 +162,11 @@ bool NinjaRope::wrapOne(std::span<const Body<2>> bodies, const Vec& before, cons
   return true;
 }
 
+NinjaRope* findNinjaRope(const World<2>& world) {
+  for (const auto& controller : world.controllers()) {
+    if (auto* rope = dynamic_cast<NinjaRope*>(controller.get())) return rope;
+  }
+  return nullptr;
+}
+
 }  // namespace tether

@@ -98,4 +98,7 @@ class NinjaRope final : public Controller<2> {
   int unwrapsMade_ = 0;
 };
 
+// The world's ninja rope, or nullptr when it has none.
+NinjaRope* findNinjaRope(const World<2>& world);
+
 }  // namespace tether

@@ -24,7 +24,7 @@ void SoftStepSolver<D>::prepare(SolverContext<D>& context) {
     Row<D>& row = context.rows[i];
     const bool slack = (row.kind == RowKind::AtMostZero && row.C < 0.0) || (row.kind == RowKind::AtLeastZero && row.C > 0.0);
     slack_[i] = slack;
-    if (row.kind == RowKind::Motor || row.hertz > 0.0 || row.stiffness > 0.0) {  // their own target (RowTargets.h)
+    if (setsItsOwnTarget(row)) {  // their own target (RowTargets.h)
       massScale_[i] = 1.0;
       impulseScale_[i] = 0.0;
     } else if (slack) {  // speculative: close the gap within the substep, no more

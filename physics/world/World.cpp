@@ -229,7 +229,7 @@ void World<D>::projectPositions() {
       const Row<D>& row = rows[size_t(j)];
       if ((row.kind == RowKind::AtMostZero && row.C <= 0.0) || (row.kind == RowKind::AtLeastZero && row.C >= 0.0)) continue;
       // Motors, springs and friction have no position error to remove.
-      if (row.kind == RowKind::Motor || row.hertz > 0.0 || row.stiffness > 0.0 || row.frictionNormalOffset != 0) continue;
+      if (setsItsOwnTarget(row) || row.frictionNormalOffset != 0) continue;
       const double C = std::clamp(row.C, -maxCorrection, maxCorrection);
       const double delta = -row.effectiveMass * positionBeta * C;
       for (const auto& [index, linear, angular] :

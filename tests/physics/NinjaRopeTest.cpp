@@ -17,17 +17,12 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
-NinjaRope& ropeOf(World<2>& world) {
-  for (const auto& controller : world.controllers()) {
-    if (auto* rope = dynamic_cast<NinjaRope*>(controller.get())) return *rope;
-  }
-  throw std::runtime_error("no ninja rope");
-}
-
 TEST(NinjaRope, ReplaysASwingFromItsTimeline) {
   Scene scene = testing::loadBuiltinScene("ninja_rope");
   auto& world = std::get<World<2>>(scene.world);
-  NinjaRope& rope = ropeOf(world);
+  NinjaRope* found = findNinjaRope(world);
+  ASSERT_NE(found, nullptr);
+  NinjaRope& rope = *found;
   const int worm = rope.worm();
   const double dt = world.settings().dt;
   const Vec g = world.settings().gravity;

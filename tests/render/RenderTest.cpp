@@ -103,23 +103,18 @@ TEST(GoldenImage, SolverPanel) {
 // The demos as the README shows them: the ninja rope mid-swing, wrapped round the
 // girder's corner (step 147, t = 2.45 s, replayed from its timeline), and the loaded
 // bridge with its crate resting in the planks' V (step 180, t = 3 s).
-TEST(GoldenImage, NinjaRopeMidSwing) {
+Snapshot demoFrame(const std::string& scene, long step) {
   SnapshotOptions options;
-  options.scene = "ninja_rope";
-  options.step = 147;
+  options.scene = scene;
+  options.step = step;
   options.frame.size = "960x540";
   options.frame.overlay = "text";
-  expectMatchesGolden(takeSnapshot(options), "ninja_rope_mid_swing");
+  return takeSnapshot(options);
 }
 
-TEST(GoldenImage, LoadedBridge) {
-  SnapshotOptions options;
-  options.scene = "crate_bridge";
-  options.step = 180;
-  options.frame.size = "960x540";
-  options.frame.overlay = "text";
-  expectMatchesGolden(takeSnapshot(options), "loaded_bridge");
-}
+TEST(GoldenImage, NinjaRopeMidSwing) { expectMatchesGolden(demoFrame("ninja_rope", 147), "ninja_rope_mid_swing"); }
+
+TEST(GoldenImage, LoadedBridge) { expectMatchesGolden(demoFrame("crate_bridge", 180), "loaded_bridge"); }
 
 // The golden comparison is not blind: a changed scene fails it.
 TEST(GoldenImage, ADifferentMomentDoesNotMatch) {

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <string_view>
+
+#include "physics/solvers/RowTargets.h"
 
 namespace tether {
 
@@ -70,8 +71,7 @@ double potentialEnergy(const World<D>& world) {
       energy -= world.settings().gravity.dot(body.position) / body.inverseMass;
     }
   }
-  // Soft rows store energy: 1/2 k C^2, with k given, or k = m omega^2 on the row's
-  // effective mass m when the row is given in hertz (RowTargets.h).
+  // Soft rows store energy: 1/2 k C^2, k as the row's spring (RowTargets.h springOf).
   std::array<Row<D>, Constraint<D>::maxRows> rows;
   for (const auto& constraint : world.constraints()) {
     const std::string_view type = constraint->typeName();
@@ -79,9 +79,7 @@ double potentialEnergy(const World<D>& world) {
     constraint->buildRows(world.bodies(), rows.data());
     for (int r = 0; r < constraint->rowCount(); ++r) {
       const Row<D>& row = rows[size_t(r)];
-      const double omega = 2.0 * std::numbers::pi * row.hertz;
-      const double k = row.stiffness > 0.0 ? row.stiffness : omega * omega * row.effectiveMass;
-      energy += 0.5 * k * row.C * row.C;
+      energy += 0.5 * springOf(row).k * row.C * row.C;
     }
   }
   return energy;

@@ -87,3 +87,54 @@ target_link_libraries(tether_sandbox PUBLIC tether_scene tether_render CLI11::CL
 
 add_executable(sandbox main.cpp)
 target_link_libraries(sandbox PRIVATE tether_sandbox tether_warnings)
+
+# `sandbox bench`: speed against error, with Box2D and Bullet as peers in the same run
+# when their Debian packages are installed (libbox2d-dev, libbullet-dev; Bullet's
+# double-precision build). Without them the bench runs and says which peers are missing.
+find_package(box2d CONFIG QUIET)
+find_path(TETHER_BULLET_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet)
+find_library(TETHER_BULLET_DYNAMICS BulletDynamics-float64)
+find_library(TETHER_BULLET_COLLISION BulletCollision-float64)
+find_library(TETHER_BULLET_LINEAR_MATH LinearMath-float64)
+
+set(plot_script_cpp ${CMAKE_BINARY_DIR}/generated/PlotScript.cpp)
+add_custom_command(
+  OUTPUT ${plot_script_cpp}
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench.py -DOUTPUT=${plot_script_cpp}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/EmbedPlotScript.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench.py ${CMAKE_CURRENT_SOURCE_DIR}/bench/EmbedPlotScript.cmake
+  COMMENT "Embedding the bench's plot script")
+
+add_library(tether_bench STATIC
+  bench/BenchCases.cpp
+  bench/BenchCommand.cpp
+  bench/BenchReport.cpp
+  bench/BenchRun.cpp
+  bench/Contenders.cpp
+  bench/PeerScene.cpp
+  bench/Simulations.cpp
+  bench/TetherSimulation.cpp
+  ${plot_script_cpp}
+)
+target_include_directories(tether_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(tether_bench PRIVATE TETHER_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(tether_bench PUBLIC tether_sandbox PRIVATE tether_warnings)
+if(box2d_FOUND)
+  target_sources(tether_bench PRIVATE bench/Box2DSimulation.cpp)
+  target_compile_definitions(tether_bench PRIVATE TETHER_HAVE_BOX2D)
+  target_link_libraries(tether_bench PRIVATE box2d::box2d)
+  message(STATUS "sandbox bench: Box2D ${box2d_VERSION} as a peer")
+else()
+  message(STATUS "sandbox bench: Box2D not found (Debian libbox2d-dev): the bench runs without it")
+endif()
+if(TETHER_BULLET_INCLUDE_DIR AND TETHER_BULLET_DYNAMICS AND TETHER_BULLET_COLLISION AND TETHER_BULLET_LINEAR_MATH)
+  target_sources(tether_bench PRIVATE bench/BulletSimulation.cpp)
+  target_compile_definitions(tether_bench PRIVATE TETHER_HAVE_BULLET BT_USE_DOUBLE_PRECISION)
+  target_include_directories(tether_bench SYSTEM PRIVATE ${TETHER_BULLET_INCLUDE_DIR})
+  target_link_libraries(tether_bench PRIVATE ${TETHER_BULLET_DYNAMICS} ${TETHER_BULLET_COLLISION} ${TETHER_BULLET_LINEAR_MATH})
+  message(STATUS "sandbox bench: Bullet (double precision) as a peer")
+else()
+  message(STATUS "sandbox bench: Bullet not found (Debian libbullet-dev): the bench runs without it")
+endif()
+
+target_link_libraries(sandbox PRIVATE tether_bench)

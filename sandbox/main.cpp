@@ -4,7 +4,7 @@
 //   sandbox run SCENE [options]   simulate headless; state, metrics, frames, video
 //   sandbox snapshot SCENE --out F.png   one frame, rendered off-screen
 //   sandbox view SCENE            a window with panels
-//   sandbox bench                 (not yet available)
+//   sandbox bench                 speed against error: CSV, plots and a summary
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +19,7 @@
 #include "sandbox/SceneCatalog.h"
 #include "sandbox/SnapshotCommand.h"
 #include "sandbox/ViewCommand.h"
+#include "sandbox/bench/BenchCommand.h"
 
 namespace {
 
@@ -67,9 +68,6 @@ std::string oneLine(const std::string& text) {
   return escaped;
 }
 
-[[noreturn]] void notYetAvailable(const std::string& command, const std::string& instead) {
-  throw CommandError("`sandbox " + command + "` is not yet available" + instead);
-}
 
 }  // namespace
 
@@ -89,8 +87,8 @@ int main(int argc, char** argv) {
 
   ViewOptions view;
   addViewCommand(app, view);
-  CLI::App* bench = app.add_subcommand("bench", "Speed against error (not yet available)");
-  bench->allow_extras();
+  BenchOptions bench;
+  addBenchCommand(app, bench);
   // Set after the subcommands so they do not inherit it: an unknown command is reported
   // below by name, an unknown option of `run` is an error.
   app.allow_extras();
@@ -122,7 +120,11 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return runCommand(run);
     if (app.got_subcommand("view")) return viewCommand(view);
     if (app.got_subcommand("snapshot")) return snapshotCommand(snapshot);
-    if (app.got_subcommand("bench")) notYetAvailable("bench", "");
+    if (app.got_subcommand("bench")) {
+      std::string commandLine = "sandbox";
+      for (int i = 1; i < argc; ++i) commandLine += std::string(" ") + argv[i];
+      return benchCommand(bench, commandLine);
+    }
   } catch (const CommandError& e) {
     std::cerr << "sandbox: error: " << oneLine(e.what()) << '\n';
     return e.exitStatus();

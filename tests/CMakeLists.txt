@@ -39,7 +39,7 @@ tether_test_suite(scene_tests
 )
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
-add_executable(cli_tests cli/CliTest.cpp)
+add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(cli_tests PRIVATE
   SANDBOX_EXECUTABLE="$<TARGET_FILE:sandbox>"
@@ -78,6 +78,9 @@ if(benchmark_FOUND AND TETHER_BUILD_BENCHMARKS)
   add_executable(step_bench bench/StepBench.cpp)
   target_include_directories(step_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(step_bench PRIVATE tether_physics benchmark::benchmark tether_warnings)
+  add_executable(solver_kernel_bench bench/SolverKernelBench.cpp)
+  target_include_directories(solver_kernel_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(solver_kernel_bench PRIVATE tether_physics benchmark::benchmark tether_warnings)
   add_executable(render_bench bench/RenderBench.cpp)
   target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(render_bench PRIVATE tether_sandbox benchmark::benchmark tether_warnings)

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,60 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/CliFixture.h"
+
 namespace {
 
+using namespace tether::testing;
 namespace fs = std::filesystem;
-
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-int lineCount(const std::string& text) {
-  int lines = 0;
-  for (char c : text) lines += c == '\n';
-  return lines;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tether_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // environment: a prefix such as "env -u DISPLAY" for the command.
-  Result run(const std::string& arguments, const std::string& environment = "") {
-    const std::string command = environment + " " + std::string(SANDBOX_EXECUTABLE) + " " + arguments + " >" +
-                                (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
-    const int raw = std::system(command.c_str());
-    Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readAll(dir_ / "stdout.txt"),
-             readAll(dir_ / "stderr.txt")};
-    fs::remove(dir_ / "stdout.txt");
-    fs::remove(dir_ / "stderr.txt");
-    return r;
-  }
-
-  std::vector<std::string> filesInDir() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path dir_;
-};
 
 struct BadScene {
   const char* file;
@@ -202,11 +153,6 @@ TEST_F(Cli, ListShowsEveryBuiltinScene) {
   EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;
 }
 
-void expectOneLineError(const Result& r, int status, const std::string& mentions) {
-  EXPECT_EQ(r.status, status) << r.err;
-  EXPECT_EQ(lineCount(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(mentions), std::string::npos) << r.err;
-}
 
 TEST_F(Cli, MissingSceneFile) {
   expectOneLineError(run("run no_such_scene.json"), 1, "no_such_scene.json");
@@ -248,11 +194,6 @@ TEST_F(Cli, BadOptionValues) {
   expectOneLineError(run("run pendulum --state-out " + (dir_ / "x").string() + " --metrics " + (dir_ / "." / "x").string()),
                      1, "same file");
   expectOneLineError(run("fly"), 2, "fly");
-}
-
-TEST_F(Cli, CommandsStillToComeSaySoAndFail) {
-  expectOneLineError(run("bench --quick"), 1, "not yet available");
-  EXPECT_TRUE(filesInDir().empty());
 }
 
 // Rendering from the command line: what is written, and the message for what cannot be.

@@ -1,0 +1,386 @@
+#include "sandbox/bench/BenchCommand.h"
+
+#include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <sched.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "physics/scene/SceneLoader.h"
+#include "sandbox/CommandError.h"
+#include "sandbox/OutputFile.h"
+#include "sandbox/TraceWriter.h"
+#include "sandbox/bench/BenchReport.h"
+#include "sandbox/bench/BenchSimulation.h"
+#include "sandbox/bench/PlotScript.h"
+
+extern char** environ;
+
+namespace tether::sandbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// --- the machine ----------------------------------------------------------------------
+
+std::string cpuModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown CPU";
+}
+
+// One core for the whole bench (the last one this process may use), so that the
+// timings do not wander between cores. As `taskset -c N` would, from inside.
+std::string pinToOneCore() {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) return "not pinned (" + systemErrorText() + ")";
+  int core = -1;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &allowed)) core = c;
+  }
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(core, &one);
+  if (core < 0 || sched_setaffinity(0, sizeof one, &one) != 0) return "not pinned (" + systemErrorText() + ")";
+  return "pinned to CPU " + std::to_string(core) + " of " + std::to_string(CPU_COUNT(&allowed));
+}
+
+std::string today() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
+  return text;
+}
+
+// Runs a program (no shell), its output on ours or discarded; returns its exit status
+// (-1: it could not be started).
+int runProgram(const std::vector<std::string>& arguments, bool quiet) {
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid;
+  const int started = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (started != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A Python 3 with matplotlib: Debian's (python3-matplotlib) first, then the one on PATH.
+std::string pythonWithMatplotlib() {
+  for (const char* candidate : {"/usr/bin/python3", "python3"}) {
+    if (runProgram({candidate, "-c", "import matplotlib"}, true) == 0) return candidate;
+  }
+  return "";
+}
+
+// --- progress on stderr -----------------------------------------------------------------
+
+class Progress {
+ public:
+  explicit Progress(size_t total) : total_(total), terminal_(isatty(2)), start_(Clock::now()), last_(start_) {}
+
+  void show(size_t done, const std::string& what) {
+    const auto now = Clock::now();
+    if (!terminal_ && now - last_ < std::chrono::seconds(10) && done < total_) return;
+    last_ = now;
+    const double fraction = total_ ? double(done) / double(total_) : 1.0;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    constexpr int width = 30;
+    const int filled = int(fraction * width);
+    std::ostringstream line;
+    line << "bench [" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] "
+         << done << '/' << total_;
+    if (done > 0 && done < total_) {
+      const double remaining = elapsed / fraction - elapsed;
+      line << ", about " << (remaining < 90 ? std::to_string(int(remaining)) + " s" : std::to_string(int(remaining / 60)) + " min")
+           << " left";
+    }
+    line << "  " << what;
+    std::string text = line.str();
+    if (terminal_) {
+      text.resize(std::max<size_t>(text.size(), width_), ' ');
+      width_ = line.str().size();
+      std::cerr << '\r' << text << std::flush;
+    } else {
+      std::cerr << text << '\n';
+    }
+  }
+
+  void finish() {
+    if (terminal_) std::cerr << '\n';
+  }
+
+ private:
+  size_t total_;
+  bool terminal_;
+  Clock::time_point start_, last_;
+  size_t width_ = 0;
+};
+
+// --- choosing what runs -------------------------------------------------------------------
+
+std::vector<BenchCase> chosenCases(const BenchOptions& options) {
+  std::vector<BenchCase> all = benchCases();
+  if (options.scenes.empty()) {
+    if (!options.quick) return all;
+    std::vector<BenchCase> quick;
+    for (BenchCase& c : all) {
+      if (c.quick) quick.push_back(std::move(c));
+    }
+    return quick;
+  }
+  std::vector<BenchCase> chosen;
+  for (const std::string& id : parseNameList(options.scenes, "--scenes")) {
+    bool found = false;
+    for (const BenchCase& c : all) {
+      if (c.id == id) {
+        chosen.push_back(c);
+        found = true;
+      }
+    }
+    if (!found) {
+      std::string names;
+      for (const BenchCase& c : all) names += (names.empty() ? "" : ", ") + c.id;
+      throw CommandError("--scenes: unknown bench scene '" + id + "' (scenes: " + names + ")");
+    }
+  }
+  return chosen;
+}
+
+std::vector<Contender> chosenContenders(const BenchOptions& options) {
+  const std::vector<Contender> all = allContenders();
+  if (options.solvers.empty()) return all;
+  std::vector<Contender> chosen;
+  for (const std::string& id : parseNameList(options.solvers, "--solvers")) {
+    bool found = false;
+    for (const Contender& c : all) {
+      if (c.id == id) {
+        chosen.push_back(c);
+        found = true;
+      }
+    }
+    if (!found) {
+      std::string names;
+      for (const Contender& c : all) names += (names.empty() ? "" : ", ") + c.id;
+      throw CommandError("--solvers: unknown solver or peer '" + id + "' (known: " + names + ")");
+    }
+  }
+  return chosen;
+}
+
+void listCases(const std::vector<Contender>& contenders) {
+  for (const BenchCase& c : benchCases()) {
+    std::cout << c.id << std::string(c.id.size() < 28 ? 28 - c.id.size() : 1, ' ') << c.title << " (" << c.reference
+              << ")" << (c.quick ? ", in --quick" : "") << '\n';
+  }
+  std::cout << "\nsolvers and peers:";
+  for (const Contender& c : contenders) {
+    std::cout << ' ' << c.id << (contenderBuilt(c) ? "" : " (not built: install " + missingPackage(c) + ")");
+  }
+  std::cout << '\n';
+}
+
+// --- the scaling runs ---------------------------------------------------------------------
+
+ScalingResult timeChain(const Contender& contender, int links, bool quick, const BenchLimits& limits) {
+  const Effort effort = everydayEffort(contender);
+  ScalingResult result;
+  result.contender = contender.id;
+  result.engine = contender.engine;
+  result.effortLabel = effortLabel(contender, effort);
+  result.links = links;
+  constexpr int warmUp = 5;
+  const int timed = quick ? 10 : 20;
+  if (estimatedWork(contender, effort, warmUp + timed, 2 * links) > limits.workBudget) {
+    result.status = "over_budget";
+    return result;
+  }
+  const std::string text = pinnedChainScene(links, 1.0 / 60.0, 1.0).dump();
+  std::vector<double> perStep;
+  try {
+    for (int repeat = 0; repeat < std::max(1, quick ? 1 : limits.repeats); ++repeat) {
+      Scene scene = loadScene(text, "chain of " + std::to_string(links));
+      auto simulation = makeSimulation<2>(contender, effort, std::move(std::get<World<2>>(scene.world)));
+      for (int i = 0; i < warmUp; ++i) simulation->step();
+      const auto start = Clock::now();
+      for (int i = 0; i < timed; ++i) simulation->step();
+      perStep.push_back(std::chrono::duration<double>(Clock::now() - start).count() / timed);
+    }
+  } catch (const Unsupported& e) {
+    result.status = contenderBuilt(contender) ? "unsupported" : "not_built";
+    result.note = e.what();
+    return result;
+  }
+  std::sort(perStep.begin(), perStep.end());
+  result.steps = timed;
+  result.usPerStep = 1e6 * perStep[perStep.size() / 2];
+  return result;
+}
+
+void writeFile(const fs::path& path, const std::string& what, const std::string& text) {
+  OutputFile file(path.string(), what);
+  file.stream() << text;
+  file.commit();
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, BenchOptions& options) {
+  CLI::App* command = app.add_subcommand("bench", "Speed against error: every solver and peer over a sweep of effort");
+  command->add_flag("--quick", options.quick, "The peer scenes P1 to P4 and a short sweep (under two minutes)");
+  command->add_option("--out", options.out, "Folder for bench.csv, scaling.csv, summary.md and plots/ (default bench_results)");
+  command->add_option("--scenes", options.scenes, "Only these bench scenes (a,b,c; see --list)");
+  command->add_option("--solvers", options.solvers, "Only these solvers and peers (a,b,c; see --list)");
+  command->add_option("--repeats", options.repeats, "Timed runs per configuration, at most (median; default 3)");
+  command->add_option("--scaling", options.scaling, "Time chains of 100 to 100,000 links too: on or off")
+      ->check(CLI::IsMember({"on", "off"}));
+  command->add_flag("--list", options.list, "List the bench scenes, solvers and peers, and stop");
+}
+
+int benchCommand(const BenchOptions& options, const std::string& commandLine) {
+  const std::vector<Contender> contenders = chosenContenders(options);
+  if (options.list) {
+    listCases(contenders);
+    return exitOk;
+  }
+  if (options.repeats < 1 || options.repeats > 100) {
+    throw CommandError("--repeats: expected a whole number from 1 to 100, got " + std::to_string(options.repeats));
+  }
+  const std::vector<BenchCase> cases = chosenCases(options);
+  BenchLimits limits;
+  limits.repeats = options.quick ? 1 : options.repeats;
+
+  const fs::path folder(options.out);
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) {
+    throw CommandError("--out: '" + options.out + "' exists and is not a folder");
+  }
+  fs::create_directories(folder / "scenes", ec);
+  if (ec) throw CommandError("--out: cannot create the folder '" + options.out + "': " + ec.message());
+  // Outputs are written whole at the end; opening them now fails early on a bad folder.
+  OutputFile csv((folder / "bench.csv").string(), "bench CSV");
+  OutputFile scalingCsv((folder / "scaling.csv").string(), "scaling CSV");
+  OutputFile summary((folder / "summary.md").string(), "bench summary");
+
+  BenchMachine machine{cpuModel(), std::string("g++ ") + __VERSION__, TETHER_BUILD_TYPE, pinToOneCore(), commandLine,
+                       today(), {}};
+  if (std::string(TETHER_BUILD_TYPE) != "Release") {
+    std::cerr << "sandbox bench: warning: this is a " << TETHER_BUILD_TYPE
+              << " build; timings mean something in a Release build only\n";
+  }
+  std::set<std::string> reported;
+  for (const Contender& c : contenders) {
+    if (!c.peer || !reported.insert(c.engine).second) continue;
+    machine.peers.push_back(c.engine + (contenderBuilt(c) ? ": built" : ": not built (install " + missingPackage(c) + ")"));
+    if (!contenderBuilt(c)) {
+      std::cerr << "sandbox bench: " << c.engine << " is not built in (install " << missingPackage(c)
+                << ", then configure and build again); running without it\n";
+    }
+  }
+
+  // The scene files, as they run: DIR/scenes/ID.json.
+  std::vector<std::string> sceneTexts, scenePaths;
+  for (const BenchCase& c : cases) {
+    const fs::path path = folder / "scenes" / (c.id + ".json");
+    sceneTexts.push_back(c.scene.dump(1));
+    scenePaths.push_back(path.string());
+    writeFile(path, "bench scene", sceneTexts.back() + "\n");
+  }
+
+  // The plan, then the runs.
+  struct Planned {
+    size_t caseIndex;
+    const Contender* contender;
+    Effort effort;
+  };
+  std::vector<Planned> plan;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    for (const Contender& c : contenders) {
+      for (const Effort& e : effortSweep(c, options.quick)) plan.push_back({i, &c, e});
+    }
+  }
+  const std::vector<int> sizes = options.quick ? std::vector<int>{100, 1000, 10000} : std::vector<int>{100, 1000, 10000, 100000};
+  const bool scaling = options.scaling == "on";
+  Progress progress(plan.size() + (scaling ? sizes.size() * contenders.size() : 0));
+  std::vector<BenchResult> results;
+  std::set<std::pair<size_t, std::string>> cannot;  // (case, contender) that cannot run
+  size_t done = 0;
+  for (const Planned& p : plan) {
+    const BenchCase& c = cases[p.caseIndex];
+    progress.show(done++, c.id + " " + p.contender->id + " " + effortLabel(*p.contender, p.effort));
+    if (cannot.count({p.caseIndex, p.contender->id})) continue;
+    BenchResult result = runBenchmark(c, sceneTexts[p.caseIndex], scenePaths[p.caseIndex], *p.contender, p.effort, limits);
+    if (result.status == "unsupported" || result.status == "not_built") {
+      cannot.insert({p.caseIndex, p.contender->id});
+      result.effortLabel = "";
+    }
+    results.push_back(std::move(result));
+  }
+  std::vector<ScalingResult> scalingResults;
+  if (scaling) {
+    for (const Contender& c : contenders) {
+      for (int links : sizes) {
+        progress.show(done++, "scaling " + c.id + " " + std::to_string(links) + " links");
+        scalingResults.push_back(timeChain(c, links, options.quick, limits));
+        if (scalingResults.back().status == "unsupported" || scalingResults.back().status == "not_built") break;
+      }
+    }
+  }
+  progress.show(done, "done");
+  progress.finish();
+
+  writeBenchCsv(csv.stream(), cases, results);
+  writeScalingCsv(scalingCsv.stream(), scalingResults);
+  writeSummary(summary.stream(), machine, cases, results, scalingResults);
+  csv.commit();
+  scalingCsv.commit();
+  summary.commit();
+  std::cout << "bench: " << results.size() << " lines written to " << csv.path() << " and " << scalingCsv.path()
+            << ", summary in " << summary.path() << '\n';
+
+  const fs::path script = folder / "plot_bench.py";
+  writeFile(script, "plot script", plotScriptSource());
+  const std::string python = pythonWithMatplotlib();
+  if (python.empty()) {
+    std::cerr << "sandbox bench: no plots: matplotlib is not installed (Debian: python3-matplotlib); the CSV files "
+                 "and the summary are written, and `python3 "
+              << script.string() << ' ' << folder.string() << "` draws them later\n";
+    return exitOk;
+  }
+  if (runProgram({python, script.string(), folder.string()}, true) != 0) {
+    throw CommandError("bench: the plot script failed: run `" + python + " " + script.string() + " " + folder.string() +
+                       "` to see why");
+  }
+  std::cout << "  plots written to " << (folder / "plots").string() << "/\n";
+  return exitOk;
+}
+
+}  // namespace tether::sandbox

@@ -198,6 +198,7 @@ std::vector<BenchCase> benchCases() {
   add("stretched_chain", "stretched chain", "case 2", builtinScene("stretched_chain"), BenchMetric::JointErrorAtEnd, false);
   add("chain_1000", "1,000-link chain", "case 3", pinnedChainScene(1000, 1.0 / 60.0, 10.0), BenchMetric::JointErrorOverRun, false);
   add("chain_10000", "10,000-link chain", "case 3", pinnedChainScene(10000, 1.0 / 60.0, 10.0), BenchMetric::JointErrorOverRun, false);
+  cases.back().shortSweep = true;
   add("ball_and_chain", "ball and chain (670:1)", "case 4", builtinScene("ball_and_chain"), BenchMetric::JointErrorOverRun,
       false, true);
   add("heavy_rope", "heavy rope (1,800:1)", "case 13", builtinScene("heavy_rope"), BenchMetric::JointErrorOverRun, false);
@@ -221,6 +222,7 @@ std::vector<BenchCase> benchCases() {
     add("pendulum_energy", "pendulum, 1,000 periods from 90 degrees", "case 7", scene, BenchMetric::EnergyDrift, false);
   }
   add("joint_grid", "joint grid 100 x 100", "case 10", jointGridScene(100, 2.0), BenchMetric::JointErrorOverRun, false);
+  cases.back().shortSweep = true;
   add("weld_cantilever", "weld cantilever", "case 16", builtinScene("weld_cantilever"), BenchMetric::JointErrorOverRun, false);
   add("spring_ratio", "spring ratio (1e3 : 1e6 N/m)", "case 15", builtinScene("spring_ratio"), BenchMetric::EnergyDrift, false);
   add("newtons_cradle", "Newton's cradle", "contacts", builtinScene("newtons_cradle"), BenchMetric::EnergyDrift, false);

@@ -38,7 +38,8 @@ struct BenchCase {
   // reports the largest distance of a body from it at the end.
   bool startsAtEquilibrium = false;
   std::vector<Eigen::Vector3d> equilibrium;
-  bool quick = false;  // part of `--quick`
+  bool quick = false;       // part of `--quick`
+  bool shortSweep = false;  // a large scene: the sweep of `--quick` (fewer, cheaper points)
 };
 
 // Every case, in the order the bench runs them. Throws CommandError when a built-in scene

@@ -324,7 +324,7 @@ int benchCommand(const BenchOptions& options, const std::string& commandLine) {
   std::vector<Planned> plan;
   for (size_t i = 0; i < cases.size(); ++i) {
     for (const Contender& c : contenders) {
-      for (const Effort& e : effortSweep(c, options.quick)) plan.push_back({i, &c, e});
+      for (const Effort& e : effortSweep(c, options.quick || cases[i].shortSweep)) plan.push_back({i, &c, e});
     }
   }
   const std::vector<int> sizes = options.quick ? std::vector<int>{100, 1000, 10000} : std::vector<int>{100, 1000, 10000, 100000};

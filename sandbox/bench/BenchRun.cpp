@@ -86,7 +86,14 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
     return;
   }
   long done = 0;
+  const auto measuredStart = Clock::now();
   for (; done < steps; ++done) {
+    // A safety net behind the work estimate: an engine far slower than estimated.
+    if (done % 16 == 0 && std::chrono::duration<double>(Clock::now() - measuredStart).count() > limits.runSeconds) {
+      result.status = "over_budget";
+      result.note = "the measured run took over " + std::to_string(int(limits.runSeconds)) + " s";
+      return;
+    }
     simulation->step();
     simulation->copyState(mirror);
     if (blewUp(mirror)) {
@@ -104,6 +111,7 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
     largestEnergyChange = std::max(largestEnergyChange, std::abs(change));
     result.energyDriftEnd = change;
   }
+  const double measuredSeconds = std::chrono::duration<double>(Clock::now() - measuredStart).count();
   const double energyScale = std::max({std::abs(energy0), largestKinetic, 1e-300});
   result.energyDriftEnd /= energyScale;
   result.energyDriftMax = largestEnergyChange / energyScale;
@@ -118,11 +126,16 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
   result.steps = done;
   const long timedSteps = std::max(done, 1L);
 
-  // The timed runs: the same steps, nothing else in the loop.
+  // The timed runs: the same steps, nothing else in the loop. A configuration whose
+  // measured run took long gets one timed run, profiled (a few clock reads per substep
+  // are nothing beside it); the others a separate profiled run after theirs.
+  const bool slow = measuredSeconds > limits.repeatSeconds / 2.0;
   std::vector<double> perStep, solverPerStep, velocityPerStep;
   double spent = 0.0;
-  while (int(perStep.size()) < std::max(limits.repeats, 1) && (perStep.empty() || spent < limits.repeatSeconds)) {
+  while (int(perStep.size()) < (slow ? 1 : std::max(limits.repeats, 1)) &&
+         (perStep.empty() || spent < limits.repeatSeconds)) {
     auto timed = makeSimulation<D>(contender, effort, freshWorld<D>(text, label));
+    timed->setProfiling(slow);
     const auto start = Clock::now();
     for (long i = 0; i < timedSteps; ++i) timed->step();
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -135,7 +148,7 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
   result.repeats = int(perStep.size());
   result.usPerStep = 1e6 * median(perStep);
   result.usPerStepMin = 1e6 * *std::min_element(perStep.begin(), perStep.end());
-  if (!contender.peer) {  // Tether's solver part: one more run, stepped phase by phase
+  if (!contender.peer && !slow) {  // Tether's solver part: one more run, stepped phase by phase
     auto profiled = makeSimulation<D>(contender, effort, freshWorld<D>(text, label));
     profiled->setProfiling(true);
     for (long i = 0; i < timedSteps; ++i) profiled->step();
@@ -150,10 +163,15 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
 
 }  // namespace
 
+// In units of one of Tether's row-iterations (about 15 ns here), from each engine's
+// measured cost: Bullet's sequential impulse takes about 6 times as long per row and
+// iteration, its multibody about 25 times per row and substep (its forward dynamics),
+// its MLCP a dense solve in the rows.
 double estimatedWork(const Contender& contender, const Effort& effort, long steps, int rows) {
-  const double perSubstep = contender.id == "bullet-mlcp"
-                                ? double(rows) * rows * rows / 20.0  // a dense LCP
-                                : double(rows) * (effort.iterations + effort.positionIterations + 2);
+  double perSubstep = double(rows) * (effort.iterations + effort.positionIterations + 2);
+  if (contender.id == "bullet-si") perSubstep *= 6.0;
+  if (contender.id == "bullet-multibody") perSubstep = 25.0 * rows * 3;
+  if (contender.id == "bullet-mlcp") perSubstep = double(rows) * rows * rows / 20.0;
   return double(steps) * effort.substeps * perSubstep;
 }
 

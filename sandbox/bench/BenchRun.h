@@ -12,8 +12,8 @@
 //   blew up          a state that is not finite, or a body faster than 400 m/s (the run
 //                    stops there)
 // Timed: whole steps, the median of repeated runs (each from the start), with nothing
-// else in the loop; the solver's part from a separate profiled run (Tether) or the
-// peer's own timers.
+// else in the loop; the solver's part from a profiled run (Tether: a separate one, or for
+// a configuration that takes long, its one timed run) or the peer's own timers.
 
 #include <string>
 
@@ -24,10 +24,11 @@ namespace tether::sandbox {
 
 struct BenchLimits {
   int repeats = 3;             // timed runs, at most
-  double repeatSeconds = 4.0;  // no further timed run once this much time is spent on them
+  double repeatSeconds = 1.5;  // no further timed run once this much time is spent on them
   // Configurations whose estimated work (steps x substeps x rows x iterations) exceeds
   // this are not run: status over_budget.
   double workBudget = 1.5e8;
+  double runSeconds = 40.0;  // a measured run that takes longer is stopped: over_budget
 };
 
 struct BenchResult {

@@ -312,9 +312,10 @@ class BulletMultiBodySimulation final : public BenchSimulation<D> {
       body.compTreeLinkVelocities(omega.data(), velocity.data());  // [0]: the base, then link k at k + 1
       for (size_t k = 0; k < tree.links.size(); ++k) {
         Body<D>& into = to[size_t(tree.links[k])];
+        // (btMultiBody::localDirToWorld walks the tree to the base: the cached pose does not.)
         const btTransform& pose = body.getLink(int(k)).m_cachedWorldTransform;
         setPose(into, pose.getOrigin(), pose.getRotation());
-        setVelocity(into, body.localDirToWorld(int(k), velocity[k + 1]), body.localDirToWorld(int(k), omega[k + 1]));
+        setVelocity(into, pose.getBasis() * velocity[k + 1], pose.getBasis() * omega[k + 1]);
       }
     }
   }

@@ -12,10 +12,14 @@ bool substepsOnly(const Contender& c) {
   return c.id == "direct" || c.id == "bullet-mlcp" || c.id == "bullet-multibody";
 }
 
+// Every pair of iteration and substep counts, up to 256 iterations per step (more buys
+// nothing the corners of the sweep do not already show, at a great cost in time).
 std::vector<Effort> grid(const std::vector<int>& iterations, const std::vector<int>& substeps, int positionIterations) {
   std::vector<Effort> efforts;
   for (int s : substeps) {
-    for (int i : iterations) efforts.push_back({i, s, positionIterations});
+    for (int i : iterations) {
+      if (i * s <= 256) efforts.push_back({i, s, positionIterations});
+    }
   }
   return efforts;
 }

@@ -28,6 +28,7 @@ add_library(tether_scene
   scene/SceneLoader.cpp
   scene/ChainGenerator.cpp
   scene/JsonFields.cpp
+  scene/JsonPrescan.cpp
 )
 target_link_libraries(tether_scene PUBLIC tether_physics nlohmann_json::nlohmann_json
   PRIVATE tether_warnings)

@@ -34,6 +34,12 @@ class ContactConstraint final : public Constraint<D> {
       : Constraint<D>(std::move(name), point.bodyA, point.bodyB, a.localPoint(point.pointA), b.localPoint(point.pointB)),
         normal_(point.normal), friction_(friction), restitution_(restitution), feature_(point.feature) {}
 
+  // Made again from what it was made with (a restored world state, WorldState.h).
+  ContactConstraint(std::string name, int bodyA, int bodyB, const Vec& anchorA, const Vec& anchorB, const Vec& normal,
+                    double friction, double restitution, int feature)
+      : Constraint<D>(std::move(name), bodyA, bodyB, anchorA, anchorB),
+        normal_(normal), friction_(friction), restitution_(restitution), feature_(feature) {}
+
   const char* typeName() const override { return "contact"; }
   int rowCount() const override { return D; }
 
@@ -68,6 +74,8 @@ class ContactConstraint final : public Constraint<D> {
 
   const Vec& normal() const { return normal_; }
   int feature() const { return feature_; }
+  double friction() const { return friction_; }
+  double restitution() const { return restitution_; }
 
   // D - 1 unit tangents perpendicular to n, chosen from n alone (deterministic).
   static std::array<Vec, D - 1> tangentsOf(const Vec& n) {

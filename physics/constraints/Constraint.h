@@ -9,7 +9,9 @@
 #include <array>
 #include <cmath>
 #include <span>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "physics/constraints/Row.h"
 
@@ -59,6 +61,15 @@ class Constraint {
   const Vec& anchorB() const { return anchorB_; }
   // Between steps only (a rope wrapping round a corner moves its anchor).
   void setAnchorA(const Vec& anchor) { anchorA_ = anchor; }
+
+  // What the constraint changes in itself as a world runs (a rope reeled or moved by a
+  // controller), for saving and restoring a world's state (WorldState.h): appended to
+  // `out`, and read back from exactly what was appended. Most constraints change nothing.
+  virtual void saveOwnState(std::vector<double>& /*out*/) const {}
+  // Throws std::invalid_argument when `in` is not what saveOwnState wrote.
+  virtual void restoreOwnState(std::span<const double> in) {
+    if (!in.empty()) throw std::invalid_argument("constraint '" + name_ + "' keeps no state of its own");
+  }
 
   // Bodies joined by a constraint do not collide with each other, unless it says so.
   bool collideConnected() const { return collideConnected_; }

@@ -58,6 +58,22 @@ class RopeConstraint final : public AnchorDistanceConstraint<D> {
   double maxLength() const { return this->length(); }
   void setMaxLength(double maxLength) { this->setLength(maxLength); }
 
+  // What a controller changes: the anchor on A, the length, attached, the reel rate.
+  void saveOwnState(std::vector<double>& out) const override {
+    for (int k = 0; k < D; ++k) out.push_back(this->anchorA()[k]);
+    out.insert(out.end(), {this->length(), attached_ ? 1.0 : 0.0, lengthRate_});
+  }
+  void restoreOwnState(std::span<const double> in) override {
+    if (in.size() != size_t(D) + 3) throw std::invalid_argument("rope '" + this->name() + "': a saved state of " +
+                                                                 std::to_string(D + 3) + " numbers expected");
+    Vec anchor;
+    for (int k = 0; k < D; ++k) anchor[k] = in[size_t(k)];
+    this->setAnchorA(anchor);
+    setMaxLength(in[size_t(D)]);
+    attached_ = in[size_t(D) + 1] != 0.0;
+    lengthRate_ = in[size_t(D) + 2];
+  }
+
  private:
   bool attached_ = true;
   double lengthRate_ = 0.0;

@@ -39,6 +39,38 @@ NinjaRope::NinjaRope(World<2>& world, NinjaRopeSettings settings) : settings_(st
   wormBefore_ = world.bodies()[size_t(worm_)].position;
 }
 
+void NinjaRope::saveState(std::vector<double>& out) const {
+  out.push_back(double(pivots_.size()));
+  for (const Vec& p : pivots_) out.insert(out.end(), {p.x(), p.y()});
+  out.push_back(double(bendSigns_.size()));
+  for (int sign : bendSigns_) out.push_back(sign);
+  out.insert(out.end(), {fixedLength_, reelSpeed_, swing_, double(nextAction_), wormBefore_.x(), wormBefore_.y(),
+                         double(wrapsMade_), double(unwrapsMade_)});
+}
+
+void NinjaRope::restoreState(std::span<const double> in) {
+  auto count = [&](size_t at) { return at < in.size() && in[at] >= 0.0 && in[at] < 1e6 ? size_t(in[at]) : size_t(-1); };
+  const size_t pivots = count(0);
+  const size_t bends = pivots == size_t(-1) ? size_t(-1) : count(1 + 2 * pivots);
+  if (bends == size_t(-1) || in.size() != 2 + 2 * pivots + bends + 8) {
+    throw std::invalid_argument("ninja rope: the saved state does not fit its pivots and bends");
+  }
+  size_t k = 1;
+  pivots_.clear();
+  for (size_t i = 0; i < pivots; ++i, k += 2) pivots_.emplace_back(in[k], in[k + 1]);
+  ++k;  // the number of bends
+  bendSigns_.clear();
+  for (size_t i = 0; i < bends; ++i) bendSigns_.push_back(int(in[k++]));
+  fixedLength_ = in[k++];
+  reelSpeed_ = in[k++];
+  swing_ = in[k++];
+  nextAction_ = size_t(in[k++]);
+  wormBefore_ = Vec(in[k], in[k + 1]);
+  k += 2;
+  wrapsMade_ = int(in[k++]);
+  unwrapsMade_ = int(in[k++]);
+}
+
 void NinjaRope::beforeStep(World<2>& world) {
   runTimeline(world);
   Body<2>& worm = world.bodies()[size_t(worm_)];

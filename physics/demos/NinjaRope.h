@@ -52,6 +52,10 @@ class NinjaRope final : public Controller<2> {
 
   void beforeStep(World<2>& world) override;
   void beforeSubstep(World<2>& world, double h) override;
+  // Pivots and their bends, the fixed length, reel and swing, the timeline's place, the
+  // worm's last position, the wrap counts (the rope constraint keeps its own).
+  void saveState(std::vector<double>& out) const override;
+  void restoreState(std::span<const double> in) override;
 
   // --- input -------------------------------------------------------------------------
   // Casts along the aim from the worm; hooks the first static body within maxLength.

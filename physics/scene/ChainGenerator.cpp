@@ -40,6 +40,8 @@ void expandChain(JsonFields& generator, GeneratedItems& out) {
   const std::string prefix = generator.string("prefix").value_or("link");
   const std::optional<std::string> from = generator.string("from");
   const std::optional<std::string> to = generator.string("to");
+  if (from) out.endBodies.push_back({*from, generator.fieldPath("from")});
+  if (to) out.endBodies.push_back({*to, generator.fieldPath("to")});
   auto requireVector = [&](const char* key) {
     auto v = generator.vector<D>(key);
     if (!v) generator.fail(key, "missing; expected an array of " + std::to_string(D) + " numbers");

@@ -33,6 +33,9 @@ struct GeneratedItem {
 struct GeneratedItems {
   std::vector<GeneratedItem> bodies;
   std::vector<GeneratedItem> constraints;
+  // The bodies a chain hangs between ("from", "to"), with the field that names them, so
+  // that an unknown name is reported there rather than in the joints made from it.
+  std::vector<GeneratedItem> endBodies;  // value: the name; path: "generators[0].from"
 };
 
 template <int D>

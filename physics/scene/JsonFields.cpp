@@ -1,10 +1,15 @@
 #include "physics/scene/JsonFields.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace tether {
 
 std::string describeJson(const nlohmann::json& value) {
+  // Never the whole of a large value: a message is one short line.
+  if (value.is_array() && value.size() > 8) return "an array of " + std::to_string(value.size()) + " values";
+  if (value.is_object() && value.size() > 8) return "an object of " + std::to_string(value.size()) + " fields";
+  if (value.is_null()) return "null";
   std::string text = value.dump();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return text;
@@ -46,6 +51,12 @@ void JsonFields::failValue(const std::string& key, const std::string& expected,
   fail(key, "expected " + expected + ", got " + describeJson(got));
 }
 
+void JsonFields::failExpected(const std::string& key, const std::string& expected) {
+  const nlohmann::json* value = find(key);
+  if (!value) fail(key, "missing; expected " + expected);
+  failValue(key, expected, *value);
+}
+
 std::optional<double> JsonFields::number(const std::string& key) {
   const nlohmann::json* value = find(key);
   if (!value) return std::nullopt;
@@ -70,18 +81,25 @@ std::optional<double> JsonFields::nonNegative(const std::string& key) {
 std::optional<double> JsonFields::inRange(const std::string& key, double lo, double hi) {
   auto x = number(key);
   if (x && !(*x >= lo && *x <= hi)) {
-    failValue(key, "a number from " + describeJson(lo) + " to " + describeJson(hi), *find(key));
+    auto text = [](double bound) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%g", bound);
+      return std::string(buffer);
+    };
+    failValue(key, "a number from " + text(lo) + " to " + text(hi), *find(key));
   }
   return x;
 }
 
-std::optional<int> JsonFields::integer(const std::string& key, int minimum) {
+std::optional<int> JsonFields::integer(const std::string& key, int minimum, int maximum) {
   const nlohmann::json* value = find(key);
   if (!value) return std::nullopt;
-  const std::string expected = "a whole number >= " + std::to_string(minimum);
+  const std::string expected = maximum >= 1'000'000'000
+                                   ? "a whole number >= " + std::to_string(minimum)
+                                   : "a whole number from " + std::to_string(minimum) + " to " + std::to_string(maximum);
   if (!value->is_number()) failValue(key, expected, *value);
   const double x = value->get<double>();
-  if (!std::isfinite(x) || std::floor(x) != x || x < minimum || x > 1e9) {
+  if (!std::isfinite(x) || std::floor(x) != x || x < minimum || x > maximum) {
     failValue(key, expected, *value);
   }
   return int(x);

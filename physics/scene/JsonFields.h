@@ -32,12 +32,14 @@ class JsonFields {
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   [[noreturn]] void failValue(const std::string& key, const std::string& expected,
                               const nlohmann::json& got) const;
+  // "missing; expected ..." when the field is absent, else "expected ..., got ...".
+  [[noreturn]] void failExpected(const std::string& key, const std::string& expected);
 
   std::optional<double> number(const std::string& key);            // any finite number
   std::optional<double> positive(const std::string& key);          // > 0
   std::optional<double> nonNegative(const std::string& key);       // >= 0
   std::optional<double> inRange(const std::string& key, double lo, double hi);
-  std::optional<int> integer(const std::string& key, int minimum);
+  std::optional<int> integer(const std::string& key, int minimum, int maximum = 1'000'000'000);
   std::optional<bool> boolean(const std::string& key);
   std::optional<std::string> string(const std::string& key);      // non-empty
 

@@ -1,8 +1,10 @@
 #include "physics/scene/SceneLoader.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <unordered_set>
 
@@ -17,6 +19,7 @@
 #include "physics/demos/NinjaRope.h"
 #include "physics/scene/ChainGenerator.h"
 #include "physics/scene/JsonFields.h"
+#include "physics/scene/JsonPrescan.h"
 #include "physics/solvers/SolverFactory.h"
 
 namespace tether {
@@ -29,20 +32,6 @@ std::string joined(const std::vector<std::string>& names) {
   std::string text;
   for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
   return text;
-}
-
-// Line and column of a byte offset, for JSON syntax errors.
-std::string lineAndColumn(std::string_view text, size_t byteOffset) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < std::min(byteOffset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
 // nlohmann's message without its prefixes: "[json.exception.parse_error.101] parse error
@@ -61,15 +50,21 @@ std::string jsonErrorReason(const json::exception& e) {
   return reason;
 }
 
-// Constraint types the scene format names that later work will bring.
-const std::vector<std::string>& plannedConstraintTypes() {
-  static const std::vector<std::string> types = {};
-  return types;
-}
 const std::vector<std::string>& constraintTypes() {
   static const std::vector<std::string> types = {"distance", "rope", "ball_socket", "hinge", "weld",
                                                  "spring", "orientation", "prismatic"};
   return types;
+}
+
+// A unit vector along v, computed so that neither huge nor tiny components overflow or
+// underflow (v is scaled by its largest component first); nullopt when v is 0.
+template <class Vector>
+std::optional<Vector> unitDirection(const Vector& v) {
+  const double largest = v.cwiseAbs().maxCoeff();
+  if (!(largest > 0.0)) return std::nullopt;
+  // Components of everyday size are normalised as they are (the same bits as always).
+  const Vector scaled = largest > 1e100 || largest < 1e-100 ? Vector(v / largest) : v;
+  return Vector(scaled / scaled.norm());
 }
 
 template <int D>
@@ -91,6 +86,11 @@ class SceneBuilder {
       addBody(world, bodies[i], "bodies[" + std::to_string(i) + "]");
     }
     for (const GeneratedItem& item : generated.bodies) addBody(world, item.value, item.path);
+    for (const GeneratedItem& end : generated.endBodies) {
+      if (world.findBody(end.value.get<std::string>()) < 0) {
+        throw SceneError(file(), end.path, "expected the name of a body in this scene, got " + describeJson(end.value));
+      }
+    }
 
     if (const json* constraints = root_.find("constraints")) {
       if (!constraints->is_array()) {
@@ -125,8 +125,9 @@ class SceneBuilder {
         }
         s.type = *type;
       }
-      s.iterations = solver.integer("iterations", 0).value_or(s.iterations);
-      s.substeps = solver.integer("substeps", 1).value_or(s.substeps);
+      // Limits a step can run in a reasonable time (SolverSettings.h).
+      s.iterations = solver.integer("iterations", 1, maxIterations).value_or(s.iterations);
+      s.substeps = solver.integer("substeps", 1, maxSubsteps).value_or(s.substeps);
       s.beta = solver.inRange("beta", 0.0, 1.0).value_or(s.beta);
       s.slop = solver.nonNegative("slop").value_or(s.slop);
       s.warmStart = solver.boolean("warm_start").value_or(s.warmStart);
@@ -136,7 +137,7 @@ class SceneBuilder {
         }
         s.stabilisation = *stabilisation;
       }
-      s.positionIterations = solver.integer("position_iterations", 0).value_or(s.positionIterations);
+      s.positionIterations = solver.integer("position_iterations", 0, maxPositionIterations).value_or(s.positionIterations);
       s.accumulate = solver.boolean("accumulate").value_or(s.accumulate);
       if (auto order = solver.string("order")) {
         if (*order != "forward" && *order != "reverse" && *order != "shuffled") {
@@ -163,7 +164,7 @@ class SceneBuilder {
     for (size_t i = 0; i < generators->size(); ++i) {
       JsonFields generator((*generators)[i], file(), "generators[" + std::to_string(i) + "]");
       const std::string type = generator.string("type").value_or("");
-      if (type != "chain") generator.failValue("type", "\"chain\"", (*generators)[i].value("type", json()));
+      if (type != "chain") generator.failExpected("type", "\"chain\"");
       expandChain<D>(generator, generated);
     }
   }
@@ -172,15 +173,21 @@ class SceneBuilder {
     JsonFields shape = body.object("shape");
     const std::string type = shape.string("type").value_or("");
     Shape<D> result;
+    // Sizes a double can square and cube and invert (a radius of 1e-320 has no area).
+    constexpr double smallest = 1e-9, largest = 1e9;
+    const std::string sizeRange = "from 1e-09 to 1e+09 (metres)";
     auto requirePositive = [&](const char* key) {
-      auto x = shape.positive(key);
-      if (!x) shape.fail(key, std::string("missing; expected a positive number"));
+      auto x = shape.inRange(key, smallest, largest);
+      if (!x) shape.fail(key, "missing; expected a size " + sizeRange);
       return *x;
     };
     if (type == "box") {
       auto halfExtents = shape.positiveVector<D>("half_extents");
       if (!halfExtents) {
         shape.fail("half_extents", "missing; expected " + std::to_string(D) + " positive numbers");
+      }
+      if (!(halfExtents->array() >= smallest).all() || !(halfExtents->array() <= largest).all()) {
+        shape.failValue("half_extents", std::to_string(D) + " sizes " + sizeRange, *shape.find("half_extents"));
       }
       result = Shape<D>::box(*halfExtents);
     } else if (type == "sphere" || type == "circle") {
@@ -191,12 +198,11 @@ class SceneBuilder {
     } else if (type == "point") {
       result = Shape<D>::point();
     } else if (type == "plane") {
-      const Vec normal = shape.vector<D>("normal").value_or(Vec(Vec::UnitY()));
-      if (!(normal.norm() > 1e-12)) shape.fail("normal", "a direction: " + std::to_string(D) + " numbers, not all 0");
-      result = Shape<D>::plane(normal);
+      const auto normal = unitDirection(shape.vector<D>("normal").value_or(Vec(Vec::UnitY())));
+      if (!normal) shape.fail("normal", "a direction: " + std::to_string(D) + " numbers, not all 0");
+      result = Shape<D>::plane(*normal);
     } else {
-      const json* given = shape.find("type");
-      shape.failValue("type", "one of box, sphere, circle, capsule, point, plane", given ? *given : json());
+      shape.failExpected("type", "one of box, sphere, circle, capsule, point, plane");
     }
     shape.rejectUnknownFields();
     return result;
@@ -289,10 +295,9 @@ class SceneBuilder {
         q[k] = (*value)[size_t(k)].template get<double>();
         if (!std::isfinite(q[k])) fields.failValue("orientation", expected, *value);
       }
-      Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
-      if (!(rotation.norm() > 1e-12)) fields.failValue("orientation", expected, *value);
-      rotation.normalize();
-      return rotation;
+      const auto unit = unitDirection(Eigen::Vector4d(q[0], q[1], q[2], q[3]));
+      if (!unit) fields.failValue("orientation", expected, *value);
+      return Eigen::Quaterniond((*unit)[0], (*unit)[1], (*unit)[2], (*unit)[3]);
     }
   }
 
@@ -318,15 +323,8 @@ class SceneBuilder {
                      const std::string& defaultSuffix) {
     JsonFields fields(value, file(), path);
     const std::string type = fields.string("type").value_or("");
-    if (std::find(plannedConstraintTypes().begin(), plannedConstraintTypes().end(), type) !=
-        plannedConstraintTypes().end()) {
-      fields.fail("type", "'" + type + "' constraints are not available yet (available: " +
-                              joined(constraintTypes()) + ")");
-    }
-    if (std::find(constraintTypes().begin(), constraintTypes().end(), type) ==
-        constraintTypes().end()) {
-      const json* given = fields.find("type");
-      fields.failValue("type", "one of " + joined(constraintTypes()), given ? *given : json());
+    if (std::find(constraintTypes().begin(), constraintTypes().end(), type) == constraintTypes().end()) {
+      fields.failExpected("type", "one of " + joined(constraintTypes()));
     }
     const std::string name = fields.string("name").value_or(type + defaultSuffix);
     if (!constraintNames_.insert(name).second) {
@@ -433,8 +431,9 @@ class SceneBuilder {
       if (wanted && D == 3) fields.fail(key, "missing; expected a direction of 3 numbers");
       return fallback;
     }
-    if (!(axis->norm() > 1e-12)) fields.failValue(key, "a direction: numbers not all 0", *fields.find(key));
-    return axis->normalized();
+    const auto unit = unitDirection(*axis);
+    if (!unit) fields.failValue(key, "a direction: numbers not all 0", *fields.find(key));
+    return *unit;
   }
 
   // lower_<what> / upper_<what> (both or neither, lower <= upper), motor_speed and
@@ -536,66 +535,6 @@ class SceneBuilder {
   std::unordered_set<std::string> constraintNames_;
 };
 
-// JSON allows an object to repeat a key, and keeps only the last value: in a scene file
-// that hides a mistake ("mass" given twice), so the parse watches for it and names the
-// key with its path. A stack of the containers being parsed gives the path.
-class DuplicateKeyWatch {
- public:
-  bool operator()(int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        beginElement();
-        stack_.push_back({event == json::parse_event_t::array_start, -1, "", {}});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        stack_.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        Container& object = stack_.back();
-        object.key = parsed.get<std::string>();
-        if (!object.keys.insert(object.key).second && duplicate_.empty()) duplicate_ = path();
-        break;
-      }
-      case json::parse_event_t::value:
-        beginElement();
-        break;
-    }
-    return true;
-  }
-
-  // The path of the first repeated key, empty when there was none.
-  const std::string& duplicate() const { return duplicate_; }
-
- private:
-  struct Container {
-    bool isArray;
-    int index;        // of the current element, for arrays
-    std::string key;  // the current key, for objects
-    std::set<std::string> keys;
-  };
-
-  void beginElement() {
-    if (!stack_.empty() && stack_.back().isArray) ++stack_.back().index;
-  }
-
-  std::string path() const {
-    std::string text;
-    for (const Container& c : stack_) {
-      if (c.isArray) {
-        text += "[" + std::to_string(c.index) + "]";
-      } else {
-        text += (text.empty() ? "" : ".") + c.key;
-      }
-    }
-    return text;
-  }
-
-  std::vector<Container> stack_;
-  std::string duplicate_;
-};
-
 // "camera": { "center": [..], "height": h (2D) | "distance": d, "yaw": deg, "pitch": deg (3D) }
 CameraHint readCamera(JsonFields& root, int dimension) {
   CameraHint camera;
@@ -617,19 +556,15 @@ CameraHint readCamera(JsonFields& root, int dimension) {
 }  // namespace
 
 Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
+  prescanJson(jsonText, fileLabel);  // depth, numbers too large, repeated keys
   json document;
-  DuplicateKeyWatch duplicates;
   try {
-    document = json::parse(jsonText.begin(), jsonText.end(), std::ref(duplicates));
+    document = json::parse(jsonText.begin(), jsonText.end());
   } catch (const json::parse_error& e) {
     throw SceneError(fileLabel, lineAndColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0),
                      "invalid JSON: " + jsonErrorReason(e));
   } catch (const json::exception& e) {  // e.g. a number too large for a double
     throw SceneError(fileLabel, "", "invalid JSON: " + jsonErrorReason(e));
-  }
-  if (!duplicates.duplicate().empty()) {
-    throw SceneError(fileLabel, duplicates.duplicate(),
-                     "given twice in the same object (JSON would keep only the last)");
   }
   JsonFields root(document, fileLabel, "");
 
@@ -640,7 +575,9 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
     root.failValue("dimension", "2 or 3", *dimension);
   }
   info.dimension = dimension->get<int>();
-  info.name = root.string("name").value_or(fileLabel);
+  // Unnamed, a scene is called after its file (not the path as typed, which would make
+  // its state file depend on the folder it was run from).
+  info.name = root.string("name").value_or(std::filesystem::path(fileLabel).stem().string());
   if (const json* description = root.find("description")) {
     if (!description->is_string()) root.failValue("description", "a string", *description);
     info.description = description->get<std::string>();

@@ -21,6 +21,9 @@ class DirectSolver final : public Solver<D> {
   const char* name() const override { return "direct"; }
   void warmStart(SolverContext<D>& context) override;
   void iterate(SolverContext<D>& context) override;
+  // The fallback's shuffled order, when it has one.
+  void saveState(std::vector<double>& out) const override { fallbackSolver_.saveState(out); }
+  void restoreState(std::span<const double> in) override { fallbackSolver_.restoreState(in); }
 
  private:
   ExactRowSolve<D> exact_;

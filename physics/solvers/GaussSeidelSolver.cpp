@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <numeric>
+#include <sstream>
+#include <stdexcept>
 
 #include "physics/solvers/RowReport.h"
 
@@ -66,6 +68,30 @@ void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
       std::swap(order_[i - 1], order_[j]);
     }
   }
+}
+
+template <int D>
+void GaussSeidelSolver<D>::saveState(std::vector<double>& out) const {
+  out.push_back(seeded_ ? 1.0 : 0.0);
+  out.push_back(double(seed_));
+  std::ostringstream words;  // the standard's text form of the engine: its state, exactly
+  words << shuffle_;
+  std::istringstream in(words.str());
+  for (unsigned long word; in >> word;) out.push_back(double(word));
+}
+
+template <int D>
+void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
+  if (in.size() != 2 + std::mt19937::state_size + 1) {
+    throw std::invalid_argument("gauss-seidel: a saved state of " + std::to_string(3 + std::mt19937::state_size) +
+                                " numbers expected");
+  }
+  seeded_ = in[0] != 0.0;
+  seed_ = unsigned(in[1]);
+  std::ostringstream words;
+  for (size_t i = 2; i < in.size(); ++i) words << (unsigned long)(in[i]) << ' ';
+  std::istringstream text(words.str());
+  text >> shuffle_;
 }
 
 template <int D>

@@ -28,6 +28,9 @@ class GaussSeidelSolver : public Solver<D> {
   const char* name() const override { return "gauss-seidel"; }
   void prepare(SolverContext<D>& context) override;
   void iterate(SolverContext<D>& context) override;
+  // The shuffled order's generator: whether seeded, the seed, the Mersenne twister's words.
+  void saveState(std::vector<double>& out) const override;
+  void restoreState(std::span<const double> in) override;
 
  private:
   std::vector<int> order_;  // empty: forward

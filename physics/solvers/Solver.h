@@ -10,6 +10,9 @@
 // Virtual calls happen once per phase, never per row.
 
 #include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "physics/constraints/Row.h"
 #include "physics/solvers/Baumgarte.h"
@@ -60,6 +63,13 @@ class Solver {
   // pass); most solvers have none.
   virtual int relaxIterations(const SolverSettings&) const { return 0; }
   virtual void relax(SolverContext<D>&) {}
+
+  // What the solver keeps from one substep to the next (a shuffled order's generator),
+  // for saving and restoring a world's state (WorldState.h); most keep nothing.
+  virtual void saveState(std::vector<double>& /*out*/) const {}
+  virtual void restoreState(std::span<const double> in) {
+    if (!in.empty()) throw std::invalid_argument(std::string("the ") + name() + " solver keeps no state");
+  }
 
   // Nonlinear Gauss-Seidel position iterations after the positions have moved.
   virtual int positionIterations(const SolverSettings& settings) const {

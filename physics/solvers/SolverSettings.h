@@ -6,6 +6,12 @@
 
 namespace tether {
 
+// The most a scene file or the command line may ask for: beyond them a step takes longer
+// than anyone waits for, and a typo (1e9 iterations) would hang the program.
+constexpr int maxIterations = 10'000;
+constexpr int maxSubsteps = 10'000;
+constexpr int maxPositionIterations = 1'000;
+
 struct SolverSettings {
   std::string type = "gauss-seidel";
   int iterations = 10;    // solver iterations per substep

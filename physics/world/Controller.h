@@ -4,6 +4,10 @@
 // a scripted timeline of actions, or a player's input. A controller may change forces,
 // constraint lengths and anchors and add constraints; the step then runs as usual.
 
+#include <span>
+#include <stdexcept>
+#include <vector>
+
 namespace tether {
 
 template <int D>
@@ -17,6 +21,14 @@ class Controller {
   // At the start of every substep of length h (after beforeStep in the first): for what
   // changes continuously, such as a rope being reeled in.
   virtual void beforeSubstep(World<D>&, double /*h*/) {}
+
+  // What the controller keeps as the world runs, for saving and restoring a world's
+  // state (WorldState.h); restoreState throws std::invalid_argument for numbers that
+  // saveState did not write.
+  virtual void saveState(std::vector<double>& /*out*/) const {}
+  virtual void restoreState(std::span<const double> in) {
+    if (!in.empty()) throw std::invalid_argument("this controller keeps no state");
+  }
 };
 
 }  // namespace tether

@@ -303,17 +303,27 @@ void World<D>::updateContacts() {
   for (const auto& old : contacts_) previous.emplace(std::tuple{old->bodyA(), old->bodyB(), old->feature()}, old.get());
   std::vector<std::unique_ptr<ContactConstraint<D>>> found;
   for (const ContactPoint<D>& point : contactPoints_) {
-    const Body<D>& a = bodies_[size_t(point.bodyA)];
-    const Body<D>& b = bodies_[size_t(point.bodyB)];
-    auto contact = std::make_unique<ContactConstraint<D>>(
-        "contact " + a.name + "/" + b.name + (point.feature ? "#" + std::to_string(point.feature) : ""), point, a, b,
-        std::sqrt(a.friction * b.friction), std::max(a.restitution, b.restitution));
+    auto contact = makeContact(point);
     const auto old = previous.find(std::tuple{point.bodyA, point.bodyB, point.feature});
     if (old != previous.end()) contact->accumulatedImpulse() = old->second->accumulatedImpulse();
     found.push_back(std::move(contact));
   }
   if (!found.empty() || !contacts_.empty()) rowsLaidOut_ = false;
   contacts_.swap(found);
+}
+
+// "contact A/B" (#feature for the second and later points of a pair): the name a contact
+// has in the trace and the solver panel.
+static std::string contactName(const std::string& a, const std::string& b, int feature) {
+  return "contact " + a + "/" + b + (feature ? "#" + std::to_string(feature) : "");
+}
+
+template <int D>
+std::unique_ptr<ContactConstraint<D>> World<D>::makeContact(const ContactPoint<D>& point) const {
+  const Body<D>& a = bodies_[size_t(point.bodyA)];
+  const Body<D>& b = bodies_[size_t(point.bodyB)];
+  return std::make_unique<ContactConstraint<D>>(contactName(a.name, b.name, point.feature), point, a, b,
+                                                std::sqrt(a.friction * b.friction), std::max(a.restitution, b.restitution));
 }
 
 template <int D>
@@ -374,6 +384,82 @@ bool World<D>::isFinite() const {
     }
   }
   return true;
+}
+
+template <int D>
+WorldState<D> World<D>::saveState() const {
+  if (!atStepStart()) throw std::logic_error("a world's state can only be saved between steps");
+  WorldState<D> state;
+  state.stepCount = stepCount_;
+  state.timeBase = timeBase_;
+  state.stepsAtTimeBase = stepsAtTimeBase_;
+  for (const Body<D>& b : bodies_) {
+    state.bodies.push_back({b.position, b.linearVelocity, b.force, b.rotation, b.angularVelocity, b.torque});
+  }
+  for (const auto& constraint : constraints_) {
+    ConstraintState saved{constraint->accumulatedImpulse(), constraint->lastStepImpulse(), {}};
+    constraint->saveOwnState(saved.own);
+    state.constraints.push_back(std::move(saved));
+  }
+  for (const auto& contact : contacts_) {
+    state.contacts.push_back({contact->bodyA(), contact->bodyB(), contact->feature(), contact->anchorA(),
+                              contact->anchorB(), contact->normal(), contact->friction(), contact->restitution(),
+                              contact->accumulatedImpulse(), contact->lastStepImpulse()});
+  }
+  for (const auto& controller : controllers_) controller->saveState(state.controllers.emplace_back());
+  solver_->saveState(state.solver);
+  return state;
+}
+
+template <int D>
+void World<D>::restoreState(const WorldState<D>& state) {
+  if (!atStepStart()) throw std::logic_error("a world's state can only be restored between steps");
+  applyPendingSettings();
+  auto mismatch = [](const std::string& what, size_t saved, size_t here) {
+    if (saved != here) {
+      throw std::invalid_argument("the state has " + std::to_string(saved) + " " + what + ", this world " +
+                                  std::to_string(here) + " (a state from another scene?)");
+    }
+  };
+  mismatch("bodies", state.bodies.size(), bodies_.size());
+  mismatch("constraints", state.constraints.size(), constraints_.size());
+  mismatch("controllers", state.controllers.size(), controllers_.size());
+  for (const ContactState<D>& c : state.contacts) {
+    if (c.bodyA < 0 || c.bodyB < 0 || size_t(c.bodyA) >= bodies_.size() || size_t(c.bodyB) >= bodies_.size()) {
+      throw std::invalid_argument("the state has a contact between bodies this world does not have");
+    }
+  }
+  for (size_t i = 0; i < constraints_.size(); ++i) constraints_[i]->restoreOwnState(state.constraints[i].own);
+  for (size_t i = 0; i < controllers_.size(); ++i) controllers_[i]->restoreState(state.controllers[i]);
+  solver_->restoreState(state.solver);
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const BodyState<D>& saved = state.bodies[i];
+    Body<D>& b = bodies_[i];
+    b.position = saved.position;
+    b.rotation = saved.rotation;
+    b.linearVelocity = saved.linearVelocity;
+    b.angularVelocity = saved.angularVelocity;
+    b.force = saved.force;
+    b.torque = saved.torque;
+    b.updateWorldInertia();
+  }
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    constraints_[i]->accumulatedImpulse() = state.constraints[i].warmStart;
+    constraints_[i]->lastStepImpulse() = state.constraints[i].lastStep;
+  }
+  contacts_.clear();
+  for (const ContactState<D>& c : state.contacts) {
+    auto contact = std::make_unique<ContactConstraint<D>>(contactName(bodies_[size_t(c.bodyA)].name, bodies_[size_t(c.bodyB)].name, c.feature),
+                                                          c.bodyA, c.bodyB, c.anchorA, c.anchorB, c.normal, c.friction,
+                                                          c.restitution, c.feature);
+    contact->accumulatedImpulse() = c.warmStart;
+    contact->lastStepImpulse() = c.lastStep;
+    contacts_.push_back(std::move(contact));
+  }
+  rowsLaidOut_ = false;
+  stepCount_ = state.stepCount;
+  timeBase_ = state.timeBase;
+  stepsAtTimeBase_ = state.stepsAtTimeBase;
 }
 
 template class World<2>;

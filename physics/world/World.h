@@ -23,6 +23,7 @@
 #include "physics/solvers/ExactRowSolve.h"
 #include "physics/solvers/Solver.h"
 #include "physics/world/StepPhase.h"
+#include "physics/world/WorldState.h"
 
 namespace tether {
 
@@ -99,6 +100,14 @@ class World {
   // True when every body's pose and velocity is finite.
   bool isFinite() const;
 
+  // --- state (WorldState.h) --------------------------------------------------------
+  // Between steps only (throw std::logic_error inside a step). restoreState takes a state
+  // saved from a world of the same scene and throws std::invalid_argument when it does
+  // not fit (other bodies, constraints, controllers or solver); the world then steps on
+  // exactly as the one it was saved from.
+  WorldState<D> saveState() const;
+  void restoreState(const WorldState<D>& state);
+
  private:
   void applyPendingSettings();
   void layOutRows();
@@ -107,6 +116,7 @@ class World {
   void integratePositions(double h);
   void storeImpulses();
   void updateContacts();
+  std::unique_ptr<ContactConstraint<D>> makeContact(const ContactPoint<D>& point) const;
   void projectPositions();
   StepPhase phaseAfterPositions(int relaxDone, int projectionsDone) const;
   SolverContext<D> solverContext(double h);

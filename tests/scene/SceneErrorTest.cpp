@@ -87,13 +87,26 @@ namespace tether {
 namespace {
 
 TEST(SceneError, MassesADoubleCannotInvert) {
+  // The largest box a scene may have (sizes from 1e-9 to 1e9 m), so that only the mass is wrong.
   auto scene = [](const std::string& massField) {
-    return R"({ "dimension": 3, "bodies": [ { "name": "b", "shape": { "type": "box", "half_extents": [1e200, 1e200, 1e200] },
+    return R"({ "dimension": 3, "bodies": [ { "name": "b", "shape": { "type": "box", "half_extents": [1e9, 1e9, 1e9] },
                "position": [0, 0, 0], )" + massField + " } ] }";
   };
   EXPECT_EQ(errorFrom(scene(R"("mass": 1e-320)")).field(), "bodies[0].mass");
   EXPECT_EQ(errorFrom(scene(R"("density": 1e300)")).field(), "bodies[0].density");
   EXPECT_EQ(errorFrom(scene(R"("inverse_mass": 1e-320)")).field(), "bodies[0].inverse_mass");
+}
+
+// Sizes whose area, volume or inertia a double cannot hold: named at the size.
+TEST(SceneError, SizesADoubleCannotSquare) {
+  auto scene = [](const std::string& shape) {
+    return R"({ "dimension": 2, "bodies": [ { "name": "b", "shape": )" + shape +
+           R"(, "position": [0, 0], "density": 1 } ] })";
+  };
+  EXPECT_EQ(errorFrom(scene(R"({ "type": "circle", "radius": 1e-320 })")).field(), "bodies[0].shape.radius");
+  EXPECT_EQ(errorFrom(scene(R"({ "type": "box", "half_extents": [1e200, 1] })")).field(), "bodies[0].shape.half_extents");
+  EXPECT_EQ(errorFrom(scene(R"({ "type": "capsule", "radius": 1, "half_length": 1e-12 })")).field(),
+            "bodies[0].shape.half_length");
 }
 
 }  // namespace

@@ -60,12 +60,15 @@ target_link_libraries(tether_render
 # Everything of the program but main(), so the tests can drive its parts.
 add_library(tether_sandbox STATIC
   CommandError.cpp
-  FrameOptions.cpp
+  CommandLine.cpp
   FrameRecorder.cpp
   FrameView.cpp
+  Interruption.cpp
+  ListCommand.cpp
   MetricsWriter.cpp
   OffscreenFrames.cpp
   OutputFile.cpp
+  Progress.cpp
   RunCommand.cpp
   SceneCatalog.cpp
   SceneDrawing.cpp
@@ -73,6 +76,8 @@ add_library(tether_sandbox STATIC
   SnapshotCommand.cpp
   SolverComparison.cpp
   SolverLab.cpp
+  Spelling.cpp
+  StateReader.cpp
   StateWriter.cpp
   TraceWriter.cpp
   VideoEncoder.cpp

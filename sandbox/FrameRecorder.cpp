@@ -1,7 +1,10 @@
 #include "sandbox/FrameRecorder.h"
 
 #include <cstdio>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "sandbox/CommandError.h"
@@ -19,15 +22,18 @@ std::string frameFileName(long index) {
   return name;
 }
 
-void prepareFolder(const std::string& folder) {
+// Returns whether the folder was made now (and so is removed again if the run fails).
+bool prepareFolder(const std::string& folder) {
   std::error_code ec;
   if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) {
     throw CommandError("--frames: '" + folder + "' exists and is not a folder");
   }
+  const bool made = !fs::exists(folder, ec);
   fs::create_directories(folder, ec);
   if (ec) throw CommandError("--frames: cannot create the folder '" + folder + "': " + ec.message());
   // A trial file, removed again: an unwritable folder fails now, not after the run.
   OutputFile probe((fs::path(folder) / frameFileName(0)).string(), "frames");
+  return made;
 }
 
 }  // namespace
@@ -36,10 +42,8 @@ FrameRecorder::FrameRecorder(const FrameOutputs& outputs, const FrameSettings& s
     : outputs_(outputs),
       every_(outputs.every),
       frameCount_(outputs.every > 0 ? steps / outputs.every + 1 : 0),
-      frames_(settings),
-      lastProgress_(std::chrono::steady_clock::now()) {
-  if (every_ < 1) throw CommandError("--every: expected a whole number >= 1, got " + std::to_string(every_));
-  if (!outputs_.folder.empty()) prepareFolder(outputs_.folder);
+      frames_(settings) {
+  if (!outputs_.folder.empty()) madeFolder_ = prepareFolder(outputs_.folder);
   if (!outputs_.video.empty()) {
     video_ = std::make_unique<VideoEncoder>(outputs_.video, settings.width, settings.height, 1.0 / (dt * double(every_)));
   }
@@ -47,6 +51,11 @@ FrameRecorder::FrameRecorder(const FrameOutputs& outputs, const FrameSettings& s
 
 FrameRecorder::~FrameRecorder() {
   if (pendingPng_.valid()) pendingPng_.wait();  // an error is already being reported
+  if (!committed_) {
+    for (const PendingFrame& frame : written_) ::unlink(frame.temporary.c_str());
+    std::error_code ec;
+    if (madeFolder_) fs::remove(outputs_.folder, ec);  // only if empty: nothing else of anyone's
+  }
 }
 
 void FrameRecorder::record(const render::DrawList& list, const FrameView& view) {
@@ -54,25 +63,33 @@ void FrameRecorder::record(const render::DrawList& list, const FrameView& view) 
   if (video_) video_->addFrame(image);
   if (!outputs_.folder.empty()) {
     if (pendingPng_.valid()) pendingPng_.get();  // rethrows a failed write
-    const std::string path = (fs::path(outputs_.folder) / frameFileName(recorded_)).string();
-    pendingPng_ = std::async(std::launch::async, [path, frame = std::move(image)] {
-      OutputFile file(path, "frame");
-      file.stream() << render::encodePng(frame);
-      file.commit();
+    const fs::path final = fs::path(outputs_.folder) / frameFileName(recorded_);
+    const std::string temporary =
+        (final.parent_path() / ("." + final.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+    written_.push_back({temporary, final.string()});
+    pendingPng_ = std::async(std::launch::async, [temporary, frame = std::move(image)] {
+      std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+      file << render::encodePng(frame);
+      file.flush();
+      if (!file) throw CommandError("cannot write frame '" + temporary + "': " + systemErrorText());
     });
   }
   ++recorded_;
-  const auto now = std::chrono::steady_clock::now();
-  if (now - lastProgress_ > std::chrono::seconds(2)) {
-    std::cerr << "sandbox: frame " << recorded_ << " of " << frameCount_ << " ("
-              << (100 * recorded_) / std::max(frameCount_, 1L) << " %)\n";
-    lastProgress_ = now;
-  }
 }
 
 void FrameRecorder::finish() {
   if (pendingPng_.valid()) pendingPng_.get();
   if (video_) video_->finish();
+}
+
+void FrameRecorder::commit() {
+  if (video_) video_->commit();
+  for (const PendingFrame& frame : written_) {
+    if (std::rename(frame.temporary.c_str(), frame.final.c_str()) != 0) {
+      throw CommandError("cannot write frame '" + frame.final + "': " + systemErrorText());
+    }
+  }
+  committed_ = true;
   if (!outputs_.folder.empty()) {
     std::cout << "  " << recorded_ << " frames written to " << outputs_.folder << "/frame_NNNNNN.png\n";
   }

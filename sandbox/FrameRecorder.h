@@ -1,12 +1,12 @@
 #pragma once
 // The frames of a run (`run --frames DIR --every N`, `run --video F`): step 0 and every
 // Nth step after it, as DIR/frame_000000.png, frame_000001.png, ... and/or as the
-// frames of a video. Progress goes to stderr for long runs.
+// frames of a video.
 
-#include <chrono>
 #include <future>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sandbox/FrameOptions.h"
 #include "sandbox/FrameView.h"
@@ -32,7 +32,11 @@ class FrameRecorder {
   long frameCount() const { return frameCount_; }
 
   void record(const render::DrawList& list, const FrameView& view);
-  void finish();  // the last PNG is waited for and the video is committed here
+  // The last PNG is waited for and the video encoded and checked; nothing has its name yet.
+  void finish();
+  // Every frame and the video take their names (after finish(), with the run's other
+  // outputs). Without it, the destructor removes them.
+  void commit();
   ~FrameRecorder();
 
  private:
@@ -42,10 +46,16 @@ class FrameRecorder {
   long recorded_ = 0;
   OffscreenFrames frames_;
   std::unique_ptr<VideoEncoder> video_;
-  std::chrono::steady_clock::time_point lastProgress_;
   // The previous frame's PNG, encoded and written on another thread while the next
   // frame is simulated and drawn.
   std::future<void> pendingPng_;
+  // The frames written so far, under hidden temporary names until commit().
+  struct PendingFrame {
+    std::string temporary, final;
+  };
+  std::vector<PendingFrame> written_;
+  bool committed_ = false;
+  bool madeFolder_ = false;  // the folder did not exist before this run
 };
 
 }  // namespace tether::sandbox

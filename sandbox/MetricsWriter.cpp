@@ -1,7 +1,10 @@
 #include "sandbox/MetricsWriter.h"
 
 #include "physics/world/Measures.h"
+#include "sandbox/CommandError.h"
 #include "sandbox/NumberFormat.h"
+
+#include <cmath>
 
 namespace tether::sandbox {
 
@@ -13,6 +16,14 @@ template <int D>
 void writeMetricsLine(std::ostream& out, const World<D>& world) {
   const ConstraintErrorSummary errors = constraintErrors(world);
   const double kinetic = kineticEnergy(world), potential = potentialEnergy(world);
+  // A state can be finite while its energy overflows (a speed of 1e200 squared).
+  for (double value : {errors.max, errors.rms, kinetic, potential, kinetic + potential}) {
+    if (!std::isfinite(value)) {
+      throw CommandError("the simulation diverged: its error or energy is not finite at step " +
+                             std::to_string(world.stepCount()) + "; no output written",
+                         exitDiverged);
+    }
+  }
   out << world.stepCount() << ',' << formatNumber(world.time()) << ',' << formatNumber(errors.max)
       << ',' << formatNumber(errors.rms) << ',' << formatNumber(kinetic) << ','
       << formatNumber(potential) << ',' << formatNumber(kinetic + potential) << '\n';

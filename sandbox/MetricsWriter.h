@@ -12,6 +12,7 @@ namespace tether::sandbox {
 
 void writeMetricsHeader(std::ostream& out);
 
+// Throws CommandError (status 3) when a value is not finite: the simulation diverged.
 template <int D>
 void writeMetricsLine(std::ostream& out, const World<D>& world);
 

@@ -1,31 +1,38 @@
 #pragma once
-// `sandbox run SCENE [options]`: simulate headless; write state, metrics, frames, video.
+// `sandbox run SCENE [options]`: simulate headless; write state, metrics, trace, frames,
+// video, all together at the end (or none of them), or compare solvers in a table.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "sandbox/FrameOptions.h"
+#include "sandbox/FrameRecorder.h"
 #include "sandbox/SimulationOptions.h"
+#include "sandbox/TraceWriter.h"
 
 namespace tether::sandbox {
 
-struct RunOptions {
-  std::string scene;
-  SimulationOptions simulation;
-  std::string stateOut;
-  std::string metrics;
-  std::string trace;   // solver trace CSV
-  std::string traceSteps;        // "A:B"
-  std::string traceConstraints;  // "rod1,rod2"
-  std::string frames;  // folder for PNG frames
-  long every = 1;      // a frame every N steps
-  std::string video;   // .mp4 or .gif, through ffmpeg
-  FrameOptions frame;
-  std::string compare;  // "a,b,c": run under each solver, print a table
+struct TracePlan {
+  std::string path;
+  TraceFilter filter;
 };
 
-void addRunCommand(CLI::App& app, RunOptions& options);
+// A run, as the command line asked for it, every option checked (CommandLine.cpp).
+struct RunPlan {
+  std::string scene;
+  SimulationOptions simulation;
+  std::string stateOut;  // "": none
+  std::string metrics;
+  std::optional<TracePlan> trace;
+  FrameOutputs frames;  // PNG folder and/or video; both empty: no frames
+  FrameSettings look;   // how the frames look
+  std::vector<std::string> compare;  // solvers to compare (then no outputs)
+  std::string resume;   // a state file to continue from
+  bool allowLongRun = false;
+};
 
 // Returns the exit status; throws CommandError for bad input.
-int runCommand(const RunOptions& options);
+int runCommand(const RunPlan& plan);
 
 }  // namespace tether::sandbox

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sandbox/CommandError.h"
+#include "sandbox/Spelling.h"
 
 namespace tether::sandbox {
 
@@ -17,21 +18,6 @@ std::string assetDirectory() {
     return fromEnvironment;
   }
   return TETHER_ASSET_DIR;
-}
-
-// Levenshtein distance: insertions, deletions and substitutions from a to b.
-static size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> previous(b.size() + 1), current(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) previous[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    current[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
-    }
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
 }
 
 static fs::path sceneDirectory() { return fs::path(assetDirectory()) / "scenes"; }
@@ -46,35 +32,49 @@ std::vector<std::string> builtinSceneIds() {
   return ids;
 }
 
-std::string resolveScenePath(const std::string& scene) {
+// Why a path cannot be read as a file, or "" when it can be tried: follows symbolic links,
+// so a loop or a link to nothing is named as such.
+static std::string unreadableReason(const std::string& path) {
   std::error_code ec;
-  if (fs::exists(scene, ec)) return scene;
-  const fs::path builtin = sceneDirectory() / (scene + ".json");
-  const bool looksLikePath = scene.find('/') != std::string::npos || fs::path(scene).has_extension();
-  if (!looksLikePath && fs::exists(builtin, ec)) return builtin.string();
-  if (looksLikePath) throw CommandError("cannot read scene file '" + scene + "': no such file");
-  std::string suggestion;
-  size_t closest = 3;  // suggest only names within two edits
-  for (const std::string& id : builtinSceneIds()) {
-    const size_t distance = editDistance(scene, id);
-    if (distance < closest) {
-      closest = distance;
-      suggestion = "; did you mean '" + id + "'?";
-    }
+  const fs::file_status status = fs::status(path, ec);
+  if (ec) {
+    if (ec == std::errc::too_many_symbolic_link_levels) return "a loop of symbolic links";
+    if (fs::is_symlink(fs::symlink_status(path, ec))) return "a symbolic link to nothing";
+    return ec == std::errc::no_such_file_or_directory ? "no such file" : ec.message();
   }
-  throw CommandError("no scene file '" + scene +
-                     "' and no built-in scene of that name (see `sandbox list`)" + suggestion);
+  if (fs::is_directory(status)) return "it is a directory";
+  if (!fs::is_regular_file(status)) return "not a regular file (a device, FIFO or socket)";
+  return "";
 }
 
-std::string readTextFile(const std::string& path) {
+std::string resolveScenePath(const std::string& scene) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw CommandError("cannot read '" + path + "': it is a directory");
+  const bool looksLikePath = scene.find('/') != std::string::npos || fs::path(scene).has_extension();
+  if (fs::exists(fs::symlink_status(scene, ec))) return scene;
+  const fs::path builtin = sceneDirectory() / (scene + ".json");
+  if (!looksLikePath && fs::exists(builtin, ec)) return builtin.string();
+  if (looksLikePath) throw CommandError("cannot read scene file '" + scene + "': " + unreadableReason(scene));
+  throw CommandError("no scene file '" + scene + "' and no built-in scene of that name (see `sandbox list`)" +
+                     didYouMean(scene, builtinSceneIds()));
+}
+
+std::string readTextFile(const std::string& path, size_t maxBytes) {
+  if (const std::string reason = unreadableReason(path); !reason.empty()) {
+    throw CommandError("cannot read '" + path + "': " + reason);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CommandError("cannot read '" + path + "': " + systemErrorText());
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, size_t(in.gcount()));
+    if (text.size() > maxBytes) {
+      throw CommandError("cannot read '" + path + "': larger than " + std::to_string(maxBytes >> 20) +
+                         " MB (a scene file this size is a mistake; generators make long chains short)");
+    }
+  }
   if (in.bad()) throw CommandError("cannot read '" + path + "': " + systemErrorText());
-  return text.str();
+  return text;
 }
 
 }  // namespace tether::sandbox

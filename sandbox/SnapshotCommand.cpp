@@ -1,7 +1,5 @@
 #include "sandbox/SnapshotCommand.h"
 
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <iostream>
 
@@ -15,40 +13,28 @@
 
 namespace tether::sandbox {
 
-void addSnapshotCommand(CLI::App& app, SnapshotOptions& o) {
-  CLI::App* command = app.add_subcommand("snapshot", "Render one frame of a scene to PNG (off-screen)");
-  command->add_option("scene", o.scene, "Scene file or built-in scene name")->required();
-  command->add_option("--out", o.out, "PNG file to write")->required();
-  auto* time = command->add_option("--time", o.time, "Simulate this many seconds first (default 0)");
-  auto* step = command->add_option("--step", o.step, "Simulate this many steps first")->excludes(time);
-  command->add_option("--iteration", o.iteration, "With --step N: stop inside step N after this solver iteration")
-      ->needs(step);
-  addSimulationOptions(*command, o.simulation, false);
-  addFrameOptions(*command, o.frame);
-}
-
-Snapshot takeSnapshot(const SnapshotOptions& o) {
+Snapshot takeSnapshot(const SnapshotPlan& o) {
   Scene scene = loadSceneWithOptions(o.scene, o.simulation);
-  FrameSettings settings = frameSettings(o.frame, scene.info.name, 1280, 720);
-  SimulationOptions duration;
+  FrameSettings settings = o.look;
+  settings.draw.sceneName = scene.info.name;
+  SimulationOptions duration = o.simulation;
   duration.steps = o.step;
-  if (!o.step) duration.time = o.time.value_or(0.0);
-  if (o.iteration && (*o.iteration < 1 || *o.step < 1)) {
-    throw CommandError("--iteration: expected --step N >= 1 and --iteration K >= 1 (iterations count from 1)");
-  }
+  duration.time = o.step ? std::nullopt : std::optional<double>(o.time.value_or(0.0));
   return std::visit(
       [&](auto& world) {
-        settings.draw.highlightConstraint = highlightedConstraint(o.frame, world);
+        settings.draw.highlightConstraint = highlightedConstraint(settings, world);
         SolverLab lab;
         if (settings.solverPanel) lab.attach(world);
         const long steps = stepsToRun(duration, scene.info, world.settings().dt);
+        if (!o.allowLongRun) checkRunWork(world, steps, "--allow-long-run");
         const long wholeSteps = o.iteration ? steps - 1 : steps;
         for (long i = 0; i < wholeSteps; ++i) stepChecked(world);
         if (o.iteration) {
           const int iterations = world.settings().solver.iterations;
           if (*o.iteration > iterations) {
             throw CommandError("--iteration: the solver runs " + std::to_string(iterations) +
-                               " iterations per substep, got " + std::to_string(*o.iteration));
+                                   " iterations per substep, got " + std::to_string(*o.iteration),
+                               exitUsage);
           }
           for (int k = 0; k < *o.iteration; ++k) world.advanceIteration();
         }
@@ -79,7 +65,7 @@ Snapshot takeSnapshot(const SnapshotOptions& o) {
       scene.world);
 }
 
-int snapshotCommand(const SnapshotOptions& o) {
+int snapshotCommand(const SnapshotPlan& o) {
   OutputFile out(o.out, "snapshot");
   const Snapshot snapshot = takeSnapshot(o);
   out.stream() << render::encodePng(snapshot.image);

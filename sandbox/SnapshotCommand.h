@@ -12,14 +12,16 @@
 
 namespace tether::sandbox {
 
-struct SnapshotOptions {
+// A snapshot, as the command line asked for it, every option checked (CommandLine.cpp).
+struct SnapshotPlan {
   std::string scene;
-  std::string out;
+  std::string out;  // a .png file
   std::optional<double> time;
   std::optional<long> step;
-  std::optional<int> iteration;  // with --step N: stop after this iteration of step N
+  std::optional<int> iteration;  // with step N >= 1: stop inside step N after this iteration
   SimulationOptions simulation;
-  FrameOptions frame;
+  FrameSettings look;
+  bool allowLongRun = false;
 };
 
 struct Snapshot {
@@ -32,9 +34,8 @@ struct Snapshot {
 };
 
 // Simulates to the moment and renders it. Throws CommandError.
-Snapshot takeSnapshot(const SnapshotOptions& options);
+Snapshot takeSnapshot(const SnapshotPlan& plan);
 
-void addSnapshotCommand(CLI::App& app, SnapshotOptions& options);
-int snapshotCommand(const SnapshotOptions& options);
+int snapshotCommand(const SnapshotPlan& plan);
 
 }  // namespace tether::sandbox

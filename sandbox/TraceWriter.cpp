@@ -35,7 +35,8 @@ TraceFilter parseTraceSteps(const std::string& text) {
       : parseStep(first, filter.firstStep) &&
             (colon + 1 == text.size() || parseStep(std::string_view(text).substr(colon + 1), filter.lastStep));
   if (!ok || (filter.lastStep != -1 && filter.lastStep < filter.firstStep)) {
-    throw CommandError("--trace-steps: expected A:B, A: or A with steps counted from 1 (A <= B), got '" + text + "'");
+    throw CommandError("--trace-steps: expected A:B, A: or A with steps counted from 1 (A <= B), got '" + text + "'",
+                       exitUsage);
   }
   return filter;
 }
@@ -45,10 +46,10 @@ std::vector<std::string> parseNameList(const std::string& text, const std::strin
   std::stringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name.empty()) throw CommandError(option + ": expected names separated by commas, got '" + text + "'");
+    if (name.empty()) throw CommandError(option + ": expected names separated by commas, got '" + text + "'", exitUsage);
     names.push_back(name);
   }
-  if (names.empty()) throw CommandError(option + ": expected at least one name");
+  if (names.empty()) throw CommandError(option + ": expected at least one name", exitUsage);
   return names;
 }
 
@@ -62,7 +63,7 @@ TraceWriter<D>::TraceWriter(std::ostream& out, const World<D>& world, const Trac
     for (size_t c = 0; c < constraints.size(); ++c) {
       if (constraints[c]->name() == name) wanted[c] = found = true;
     }
-    if (!found) throw CommandError("--trace-constraints: the scene has no constraint named '" + name + "'");
+    if (!found) throw CommandError("--trace-constraints: the scene has no constraint named '" + name + "'", exitUsage);
   }
   for (size_t c = 0; c < constraints.size(); ++c) {
     for (int r = 0; r < constraints[c]->rowCount(); ++r) {

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "sandbox/CommandError.h"
@@ -86,15 +86,28 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
     command << " -vf '" << rate << "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=4'"
             << " -loop 0 -f gif ";
   }
-  command << shellQuoted(output_.temporaryPath());
-  // A dying ffmpeg must not kill the sandbox with SIGPIPE: the write fails instead.
-  std::signal(SIGPIPE, SIG_IGN);
+  // ffmpeg's own messages go to a file: on failure its first line joins ours (one line).
+  char messages[] = "/tmp/tether-ffmpeg-XXXXXX";
+  const int messagesFd = ::mkstemp(messages);
+  if (messagesFd >= 0) {
+    ::close(messagesFd);
+    messagesPath_ = messages;
+  }
+  command << shellQuoted(output_.temporaryPath()) << " 2>" << shellQuoted(messagesPath_.empty() ? "/dev/null" : messagesPath_);
   pipe_ = ::popen(command.str().c_str(), "w");
   if (!pipe_) throw CommandError("--video: could not start ffmpeg: " + systemErrorText());
 }
 
 VideoEncoder::~VideoEncoder() {
   if (pipe_) ::pclose(pipe_);
+  if (!messagesPath_.empty()) ::unlink(messagesPath_.c_str());
+}
+
+std::string VideoEncoder::ffmpegSaid() const {
+  std::ifstream in(messagesPath_);
+  std::string line;
+  std::getline(in, line);
+  return line.empty() ? "" : ": ffmpeg said \"" + line + "\"";
 }
 
 void VideoEncoder::addFrame(const render::Image& frame) {
@@ -111,10 +124,43 @@ void VideoEncoder::finish() {
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw CommandError("--video: ffmpeg failed to encode '" + output_.path() + "' (exit status " +
-                       std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    throw CommandError("--video: ffmpeg failed to encode '" + output_.path() + "' (" +
+                       (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                            : "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)) +
+                       ")" + ffmpegSaid() + "; no video written");
   }
-  output_.commit();
+  // ffmpeg does not always say when its output was cut short (a full disk): look.
+  std::ifstream written(output_.temporaryPath(), std::ios::binary);
+  std::ostringstream bytes;
+  bytes << written.rdbuf();
+  if (!isWholeVideo(bytes.str(), videoFormat(output_.path()))) {
+    throw CommandError("--video: ffmpeg wrote an incomplete " + videoFormat(output_.path()) + " file for '" +
+                       output_.path() + "' (a full disk?)" + ffmpegSaid() + "; no video written");
+  }
+}
+
+bool isWholeVideo(const std::string& bytes, const std::string& format) {
+  if (format == "gif") {
+    return bytes.size() > 13 && bytes.compare(0, 6, "GIF89a") == 0 && bytes.back() == '\x3b';
+  }
+  // MP4: a sequence of boxes, each a 32-bit big-endian size (1: a 64-bit size follows) and
+  // a four-letter type, that ends exactly at the end of the file.
+  size_t at = 0;
+  bool movie = false, media = false;
+  auto byte = [&](size_t i) { return uint64_t(static_cast<unsigned char>(bytes[i])); };
+  while (at + 8 <= bytes.size()) {
+    uint64_t size = (byte(at) << 24) | (byte(at + 1) << 16) | (byte(at + 2) << 8) | byte(at + 3);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (size == 1 && at + 16 <= bytes.size()) {
+      size = 0;
+      for (size_t k = 0; k < 8; ++k) size = (size << 8) | byte(at + 8 + k);
+    }
+    if (size < 8 || size > bytes.size() - at) return false;
+    movie = movie || type == "moov";
+    media = media || type == "mdat";
+    at += size;
+  }
+  return at == bytes.size() && movie && media;
 }
 
 }  // namespace tether::sandbox

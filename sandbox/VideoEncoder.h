@@ -22,12 +22,18 @@ class VideoEncoder {
   ~VideoEncoder();
 
   void addFrame(const render::Image& frame);
-  void finish();  // waits for ffmpeg; throws CommandError if it failed
+  // Waits for ffmpeg and checks what it wrote (a whole MP4 or GIF); throws CommandError
+  // if it failed. The file takes its name with commit().
+  void finish();
+  void commit() { output_.commit(); }
   const std::string& path() const { return output_.path(); }
   long frameCount() const { return frames_; }
 
  private:
+  std::string ffmpegSaid() const;  // the first line ffmpeg wrote, as ": ffmpeg said ..."
+
   OutputFile output_;
+  std::string messagesPath_;  // ffmpeg's stderr
   int width_, height_;
   std::FILE* pipe_ = nullptr;
   long frames_ = 0;
@@ -38,5 +44,10 @@ std::string findFfmpeg();
 
 // "mp4", "gif", or empty for anything else (case-insensitive).
 std::string videoFormat(const std::string& path);
+
+// Whether bytes are a whole file of the format: an MP4 whose top-level boxes fill the file
+// and include the movie header ('moov', which a full disk cuts off), or a GIF from its
+// header to its trailer byte.
+bool isWholeVideo(const std::string& bytes, const std::string& format);
 
 }  // namespace tether::sandbox

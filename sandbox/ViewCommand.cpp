@@ -1,6 +1,5 @@
 #include "sandbox/ViewCommand.h"
 
-#include <CLI/CLI.hpp>
 #include <imgui.h>
 
 #include <algorithm>
@@ -50,7 +49,7 @@ void moveCamera(render::Camera& camera, const window::WindowInput& input, int he
 
 class ViewSession {
  public:
-  ViewSession(const ViewOptions& options, window::Window& window)
+  ViewSession(const ViewPlan& options, window::Window& window)
       : options_(options), window_(window), sceneId_(options.scene) {
     controls_.playing = !options.paused;
     load(options.simulation, true);
@@ -109,13 +108,14 @@ class ViewSession {
         [&](auto& world) {
           controls_.solver = world.settings().solver;
           lab_.attach(world);
+          // The --highlight constraint, selected from the start (when this scene has it).
+          solverPanel_.selectedConstraint = -1;
+          for (size_t i = 0; i < world.constraints().size(); ++i) {
+            if (world.constraints()[i]->name() == options_.look.highlight) solverPanel_.selectedConstraint = int(i);
+          }
         },
         scene_->world);
-    solverPanel_.selectedConstraint = -1;
-    if (controls_.draw.sceneName.empty() || reframe) {
-      const FrameSettings settings = frameSettings(options_.frame, scene_->info.name, 1, 1);
-      controls_.draw = settings.draw;
-    }
+    if (controls_.draw.sceneName.empty() || reframe) controls_.draw = options_.look.draw;
     controls_.draw.sceneName = scene_->info.name;
     message_.clear();
     needsFraming_ = reframe;
@@ -209,8 +209,8 @@ class ViewSession {
     simulation.iterations = controls_.solver.iterations;
     simulation.substeps = controls_.solver.substeps;
     simulation.beta = controls_.solver.beta;
-    simulation.warmStart = controls_.solver.warmStart ? "on" : "off";
-    simulation.accumulate = controls_.solver.accumulate ? "on" : "off";
+    simulation.warmStart = controls_.solver.warmStart;
+    simulation.accumulate = controls_.solver.accumulate;
     simulation.order = controls_.solver.order;
     simulation.stabilisation = controls_.solver.stabilisation;
     return simulation;
@@ -284,7 +284,7 @@ class ViewSession {
     std::cout << "screenshot written to " << file.path() << '\n';
   }
 
-  const ViewOptions& options_;
+  const ViewPlan& options_;
   window::Window& window_;
   std::string sceneId_;
   std::vector<std::string> sceneIds_ = builtinSceneIds();
@@ -305,23 +305,13 @@ class ViewSession {
 
 }  // namespace
 
-void addViewCommand(CLI::App& app, ViewOptions& o) {
-  CLI::App* command = app.add_subcommand("view", "Open a scene in a window with the control panel");
-  command->add_option("scene", o.scene, "Scene file or built-in scene name")->required();
-  command->add_option("--screenshot", o.screenshot, "With --exit-after: capture the window to this PNG");
-  command->add_option("--exit-after", o.exitAfter, "Close after this many frames");
-  command->add_flag("--paused", o.paused, "Start paused");
-  command->add_flag("--hide-ui", o.hideUi, "No panels: only the scene, as `snapshot` draws it");
-  addSimulationOptions(*command, o.simulation, false);
-  addFrameOptions(*command, o.frame);
-}
-
-int viewCommand(const ViewOptions& o) {
-  if (o.exitAfter < 0) throw CommandError("--exit-after: expected a whole number of frames >= 0");
-  if (!o.screenshot.empty() && o.exitAfter == 0) throw CommandError("--screenshot needs --exit-after N");
-  const FrameSettings size = frameSettings(o.frame, o.scene, 1280, 720);
+int viewCommand(const ViewPlan& o) {
+  const FrameSettings& size = o.look;
   // Bad input is reported before a window opens; the screenshot path is checked too.
-  loadSceneWithOptions(o.scene, o.simulation);
+  {
+    const Scene scene = loadSceneWithOptions(o.scene, o.simulation);
+    std::visit([&](const auto& world) { highlightedConstraint(o.look, world); }, scene.world);
+  }
   if (!o.screenshot.empty()) OutputFile probe(o.screenshot, "screenshot");
   if (!window::displayAvailable()) {
     throw CommandError("no display: `sandbox view` needs a window (set DISPLAY, or run under `xvfb-run -a`); "

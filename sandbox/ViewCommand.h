@@ -10,17 +10,17 @@
 
 namespace tether::sandbox {
 
-struct ViewOptions {
+// A window, as the command line asked for it, every option checked (CommandLine.cpp).
+struct ViewPlan {
   std::string scene;
-  std::string screenshot;
-  long exitAfter = 0;  // frames; 0 runs until the window is closed
+  std::string screenshot;  // "": none (needs exitAfter > 0)
+  long exitAfter = 0;      // frames; 0 runs until the window is closed
   bool paused = false;
   bool hideUi = false;
   SimulationOptions simulation;
-  FrameOptions frame;
+  FrameSettings look;
 };
 
-void addViewCommand(CLI::App& app, ViewOptions& options);
-int viewCommand(const ViewOptions& options);
+int viewCommand(const ViewPlan& plan);
 
 }  // namespace tether::sandbox

@@ -1,6 +1,5 @@
 #include "sandbox/bench/BenchCommand.h"
 
-#include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <sched.h>
 #include <spawn.h>
@@ -23,6 +22,8 @@
 #include "sandbox/bench/BenchReport.h"
 #include "sandbox/bench/BenchSimulation.h"
 #include "sandbox/bench/PlotScript.h"
+#include "sandbox/Progress.h"
+#include "sandbox/Interruption.h"
 
 extern char** environ;
 
@@ -101,50 +102,6 @@ std::string pythonWithMatplotlib() {
   return "";
 }
 
-// --- progress on stderr -----------------------------------------------------------------
-
-class Progress {
- public:
-  explicit Progress(size_t total) : total_(total), terminal_(isatty(2)), start_(Clock::now()), last_(start_) {}
-
-  void show(size_t done, const std::string& what) {
-    const auto now = Clock::now();
-    if (!terminal_ && now - last_ < std::chrono::seconds(10) && done < total_) return;
-    last_ = now;
-    const double fraction = total_ ? double(done) / double(total_) : 1.0;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    constexpr int width = 30;
-    const int filled = int(fraction * width);
-    std::ostringstream line;
-    line << "bench [" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] "
-         << done << '/' << total_;
-    if (done > 0 && done < total_) {
-      const double remaining = elapsed / fraction - elapsed;
-      line << ", about " << (remaining < 90 ? std::to_string(int(remaining)) + " s" : std::to_string(int(remaining / 60)) + " min")
-           << " left";
-    }
-    line << "  " << what;
-    std::string text = line.str();
-    if (terminal_) {
-      text.resize(std::max<size_t>(text.size(), width_), ' ');
-      width_ = line.str().size();
-      std::cerr << '\r' << text << std::flush;
-    } else {
-      std::cerr << text << '\n';
-    }
-  }
-
-  void finish() {
-    if (terminal_) std::cerr << '\n';
-  }
-
- private:
-  size_t total_;
-  bool terminal_;
-  Clock::time_point start_, last_;
-  size_t width_ = 0;
-};
-
 // --- choosing what runs -------------------------------------------------------------------
 
 std::vector<BenchCase> chosenCases(const BenchOptions& options) {
@@ -169,7 +126,7 @@ std::vector<BenchCase> chosenCases(const BenchOptions& options) {
     if (!found) {
       std::string names;
       for (const BenchCase& c : all) names += (names.empty() ? "" : ", ") + c.id;
-      throw CommandError("--scenes: unknown bench scene '" + id + "' (scenes: " + names + ")");
+      throw CommandError("--scenes: unknown bench scene '" + id + "' (scenes: " + names + ")", exitUsage);
     }
   }
   return chosen;
@@ -190,7 +147,7 @@ std::vector<Contender> chosenContenders(const BenchOptions& options) {
     if (!found) {
       std::string names;
       for (const Contender& c : all) names += (names.empty() ? "" : ", ") + c.id;
-      throw CommandError("--solvers: unknown solver or peer '" + id + "' (known: " + names + ")");
+      throw CommandError("--solvers: unknown solver or peer '" + id + "' (known: " + names + ")", exitUsage);
     }
   }
   return chosen;
@@ -253,26 +210,11 @@ void writeFile(const fs::path& path, const std::string& what, const std::string&
 
 }  // namespace
 
-void addBenchCommand(CLI::App& app, BenchOptions& options) {
-  CLI::App* command = app.add_subcommand("bench", "Speed against error: every solver and peer over a sweep of effort");
-  command->add_flag("--quick", options.quick, "The peer scenes P1 to P4 and a short sweep (under two minutes)");
-  command->add_option("--out", options.out, "Folder for bench.csv, scaling.csv, summary.md and plots/ (default bench_results)");
-  command->add_option("--scenes", options.scenes, "Only these bench scenes (a,b,c; see --list)");
-  command->add_option("--solvers", options.solvers, "Only these solvers and peers (a,b,c; see --list)");
-  command->add_option("--repeats", options.repeats, "Timed runs per configuration, at most (median; default 3)");
-  command->add_option("--scaling", options.scaling, "Time chains of 100 to 100,000 links too: on or off")
-      ->check(CLI::IsMember({"on", "off"}));
-  command->add_flag("--list", options.list, "List the bench scenes, solvers and peers, and stop");
-}
-
 int benchCommand(const BenchOptions& options, const std::string& commandLine) {
   const std::vector<Contender> contenders = chosenContenders(options);
   if (options.list) {
     listCases(contenders);
     return exitOk;
-  }
-  if (options.repeats < 1 || options.repeats > 100) {
-    throw CommandError("--repeats: expected a whole number from 1 to 100, got " + std::to_string(options.repeats));
   }
   const std::vector<BenchCase> cases = chosenCases(options);
   BenchLimits limits;
@@ -329,13 +271,14 @@ int benchCommand(const BenchOptions& options, const std::string& commandLine) {
   }
   const std::vector<int> sizes = options.quick ? std::vector<int>{100, 1000, 10000} : std::vector<int>{100, 1000, 10000, 100000};
   const bool scaling = options.scaling == "on";
-  Progress progress(plan.size() + (scaling ? sizes.size() * contenders.size() : 0));
+  Progress progress("bench", long(plan.size() + (scaling ? sizes.size() * contenders.size() : 0)));
   std::vector<BenchResult> results;
   std::set<std::pair<size_t, std::string>> cannot;  // (case, contender) that cannot run
   size_t done = 0;
   for (const Planned& p : plan) {
     const BenchCase& c = cases[p.caseIndex];
-    progress.show(done++, c.id + " " + p.contender->id + " " + effortLabel(*p.contender, p.effort));
+    progress.show(long(done++), c.id + " " + p.contender->id + " " + effortLabel(*p.contender, p.effort));
+    throwIfInterrupted();
     if (cannot.count({p.caseIndex, p.contender->id})) continue;
     BenchResult result = runBenchmark(c, sceneTexts[p.caseIndex], scenePaths[p.caseIndex], *p.contender, p.effort, limits);
     if (result.status == "unsupported" || result.status == "not_built") {
@@ -348,18 +291,18 @@ int benchCommand(const BenchOptions& options, const std::string& commandLine) {
   if (scaling) {
     for (const Contender& c : contenders) {
       for (int links : sizes) {
-        progress.show(done++, "scaling " + c.id + " " + std::to_string(links) + " links");
+        progress.show(long(done++), "scaling " + c.id + " " + std::to_string(links) + " links");
         scalingResults.push_back(timeChain(c, links, options.quick, limits));
         if (scalingResults.back().status == "unsupported" || scalingResults.back().status == "not_built") break;
       }
     }
   }
-  progress.show(done, "done");
-  progress.finish();
+  progress.show(long(done), "done");
 
   writeBenchCsv(csv.stream(), cases, results);
   writeScalingCsv(scalingCsv.stream(), scalingResults);
   writeSummary(summary.stream(), machine, cases, results, scalingResults);
+  for (OutputFile* file : {&csv, &scalingCsv, &summary}) file->prepare();  // all written, or none named
   csv.commit();
   scalingCsv.commit();
   summary.commit();

@@ -6,12 +6,10 @@
 
 #include <string>
 
-namespace CLI {
-class App;
-}
-
 namespace tether::sandbox {
 
+// As the command line gives them, checked (CommandLine.cpp); the scene and solver
+// names are checked against the catalogue when the bench starts.
 struct BenchOptions {
   bool quick = false;
   bool list = false;
@@ -22,7 +20,6 @@ struct BenchOptions {
   std::string scaling = "on";
 };
 
-void addBenchCommand(CLI::App& app, BenchOptions& options);
 int benchCommand(const BenchOptions& options, const std::string& commandLine);
 
 }  // namespace tether::sandbox

@@ -7,6 +7,7 @@
 
 #include "physics/scene/SceneLoader.h"
 #include "physics/world/Measures.h"
+#include "sandbox/Interruption.h"
 #include "sandbox/SimulationOptions.h"
 #include "sandbox/bench/BenchSimulation.h"
 
@@ -89,6 +90,7 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
   const auto measuredStart = Clock::now();
   for (; done < steps; ++done) {
     // A safety net behind the work estimate: an engine far slower than estimated.
+    if (done % 16 == 0) throwIfInterrupted();
     if (done % 16 == 0 && std::chrono::duration<double>(Clock::now() - measuredStart).count() > limits.runSeconds) {
       result.status = "over_budget";
       result.note = "the measured run took over " + std::to_string(int(limits.runSeconds)) + " s";
@@ -164,11 +166,12 @@ void run(const BenchCase& benchCase, const std::string& text, const std::string&
 }  // namespace
 
 // In units of one of Tether's row-iterations (about 15 ns here), from each engine's
-// measured cost: Bullet's sequential impulse takes about 6 times as long per row and
-// iteration, its multibody about 25 times per row and substep (its forward dynamics),
-// its MLCP a dense solve in the rows.
+// measured cost: Box2D takes about half as long per row and iteration, Bullet's
+// sequential impulse about 6 times as long, its multibody about 25 times per row and
+// substep (its forward dynamics), its MLCP a dense solve in the rows.
 double estimatedWork(const Contender& contender, const Effort& effort, long steps, int rows) {
   double perSubstep = double(rows) * (effort.iterations + effort.positionIterations + 2);
+  if (contender.id == "box2d") perSubstep *= 0.5;
   if (contender.id == "bullet-si") perSubstep *= 6.0;
   if (contender.id == "bullet-multibody") perSubstep = 25.0 * rows * 3;
   if (contender.id == "bullet-mlcp") perSubstep = double(rows) * rows * rows / 20.0;

@@ -162,7 +162,8 @@ def plot_scaling(rows, out_dir):
         if mine[0][2]["engine"] == "tether":
             tether_index += 1
         exponent = fitted_exponent([(m[0], m[1]) for m in mine])
-        label = f"{contender} ({mine[0][2]['effort']}): N^{exponent:.2f}"
+        fit = f"N^{exponent:.2f}" if math.isfinite(exponent) else f"only at {int(mine[0][0])} links"
+        label = f"{contender} ({mine[0][2]['effort']}): {fit}"
         axes.plot([m[0] for m in mine], [m[1] for m in mine], label=label, **style)
     axes.set_xscale("log")
     axes.set_yscale("log")

@@ -130,9 +130,9 @@ TEST_F(Bench, SaysWhatAPeerCannotBuild) {
 }
 
 TEST_F(Bench, BadOptions) {
-  expectOneLineError(run("bench --scenes p9 --out " + (dir_ / "b").string()), 1, "p9");
-  expectOneLineError(run("bench --solvers magic --out " + (dir_ / "b").string()), 1, "magic");
-  expectOneLineError(run("bench --repeats 0 --out " + (dir_ / "b").string()), 1, "--repeats");
+  expectOneLineError(run("bench --scenes p9 --out " + (dir_ / "b").string()), 2, "p9");
+  expectOneLineError(run("bench --solvers magic --out " + (dir_ / "b").string()), 2, "magic");
+  expectOneLineError(run("bench --repeats 0 --out " + (dir_ / "b").string()), 2, "--repeats");
   expectOneLineError(run("bench --scaling maybe"), 2, "--scaling");
   std::ofstream(dir_ / "file") << "x";
   expectOneLineError(run("bench --quick --out " + (dir_ / "file").string()), 1, "not a folder");

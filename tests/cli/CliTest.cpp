@@ -181,18 +181,18 @@ TEST_F(Cli, FailedRunLeavesAnExistingFileUntouched) {
 }
 
 TEST_F(Cli, BadOptionValues) {
-  expectOneLineError(run("run pendulum --dt 0"), 1, "--dt");
-  expectOneLineError(run("run pendulum --dt nan"), 1, "--dt");
-  expectOneLineError(run("run pendulum --substeps 0"), 1, "--substeps");
-  expectOneLineError(run("run pendulum --beta 2"), 1, "--beta");
-  expectOneLineError(run("run pendulum --solver magic"), 1, "magic");
+  expectOneLineError(run("run pendulum --dt 0"), 2, "--dt");
+  expectOneLineError(run("run pendulum --dt nan"), 2, "--dt");
+  expectOneLineError(run("run pendulum --substeps 0"), 2, "--substeps");
+  expectOneLineError(run("run pendulum --beta 2"), 2, "--beta");
+  expectOneLineError(run("run pendulum --solver magic"), 2, "magic");
   expectOneLineError(run("run pendulum --warm-start maybe"), 2, "--warm-start");
   expectOneLineError(run("run pendulum --steps 10 --time 1"), 2, "--time");
   expectOneLineError(run("run pendulum --steps ten"), 2, "--steps");
   expectOneLineError(run("run pendulum --bogus 3"), 2, "--bogus");
-  expectOneLineError(run("run pendulum --time 1e300"), 1, "--time");
+  expectOneLineError(run("run pendulum --time 1e300"), 2, "--time");
   expectOneLineError(run("run pendulum --state-out " + (dir_ / "x").string() + " --metrics " + (dir_ / "." / "x").string()),
-                     1, "same file");
+                     2, "same file");
   expectOneLineError(run("fly"), 2, "fly");
 }
 
@@ -209,13 +209,13 @@ TEST_F(Cli, SnapshotWritesAPng) {
 }
 
 TEST_F(Cli, SnapshotBadInputWritesNothing) {
-  expectOneLineError(run("snapshot pendulum --size 12x12 --out " + (dir_ / "a.png").string()), 1, "--size");
-  expectOneLineError(run("snapshot pendulum --size 640 --out " + (dir_ / "a.png").string()), 1, "WIDTHxHEIGHT");
-  expectOneLineError(run("snapshot pendulum --colour-by mass --out " + (dir_ / "a.png").string()), 1, "--colour-by");
-  expectOneLineError(run("snapshot pendulum --labels some --out " + (dir_ / "a.png").string()), 1, "--labels");
+  expectOneLineError(run("snapshot pendulum --size 12x12 --out " + (dir_ / "a.png").string()), 2, "--size");
+  expectOneLineError(run("snapshot pendulum --size 640 --out " + (dir_ / "a.png").string()), 2, "WIDTHxHEIGHT");
+  expectOneLineError(run("snapshot pendulum --colour-by mass --out " + (dir_ / "a.png").string()), 2, "--colour-by");
+  expectOneLineError(run("snapshot pendulum --labels some --out " + (dir_ / "a.png").string()), 2, "--labels");
   expectOneLineError(run("snapshot pendulum --out /no/such/dir/a.png"), 1, "/no/such/dir/a.png");
   expectOneLineError(run("snapshot no_such_scene --out " + (dir_ / "a.png").string()), 1, "no_such_scene");
-  expectOneLineError(run("snapshot pendulum --time -1 --out " + (dir_ / "a.png").string()), 1, "--time");
+  expectOneLineError(run("snapshot pendulum --time -1 --out " + (dir_ / "a.png").string()), 2, "--time");
   EXPECT_TRUE(filesInDir().empty());
 }
 
@@ -227,7 +227,7 @@ TEST_F(Cli, FramesEveryNthStep) {
     EXPECT_TRUE(startsWith(readAll(frames / name), pngSignature)) << name;
   }
   EXPECT_FALSE(fs::exists(frames / "frame_000003.png"));
-  expectOneLineError(run("run pendulum --steps 2 --every 0 --frames " + frames.string()), 1, "--every");
+  expectOneLineError(run("run pendulum --steps 2 --every 0 --frames " + frames.string()), 2, "--every");
   expectOneLineError(run("run pendulum --steps 2 --frames /proc/tether_frames"), 1, "/proc/tether_frames");
 }
 
@@ -236,7 +236,7 @@ TEST_F(Cli, VideoNeedsFfmpegAndSaysSo) {
   // An empty PATH hides ffmpeg (the sandbox itself is run by its full path).
   expectOneLineError(run("run pendulum --steps 2 --video " + video.string(), "env PATH=" + dir_.string()), 1,
                      "needs ffmpeg, which is not installed");
-  expectOneLineError(run("run pendulum --steps 2 --video " + (dir_ / "swing.avi").string()), 1, ".mp4 or .gif");
+  expectOneLineError(run("run pendulum --steps 2 --video " + (dir_ / "swing.avi").string()), 2, ".mp4 or .gif");
   EXPECT_TRUE(filesInDir().empty());
 }
 
@@ -259,7 +259,7 @@ TEST_F(Cli, ViewWithoutDisplaySaysSoAndPointsToSnapshot) {
   EXPECT_NE(r.err.find("--frames"), std::string::npos);
   // Bad input is reported as such even without a display.
   expectOneLineError(run("view no_such_scene", "env -u DISPLAY"), 1, "no_such_scene");
-  expectOneLineError(run("view pendulum --screenshot " + (dir_ / "s.png").string(), "env -u DISPLAY"), 1,
+  expectOneLineError(run("view pendulum --screenshot " + (dir_ / "s.png").string(), "env -u DISPLAY"), 2,
                      "--exit-after");
 }
 
@@ -305,12 +305,12 @@ TEST_F(Cli, TraceNamesContactRows) {
 
 TEST_F(Cli, TraceFiltersAreChecked) {
   const std::string trace = " --trace " + (dir_ / "t.csv").string();
-  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps 5:2" + trace), 1, "--trace-steps");
-  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps x" + trace), 1, "--trace-steps");
-  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-constraints rod1,nope" + trace), 1, "'nope'");
-  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps 1:2"), 1, "need --trace");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps 5:2" + trace), 2, "--trace-steps");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps x" + trace), 2, "--trace-steps");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-constraints rod1,nope" + trace), 2, "'nope'");
+  expectOneLineError(run("run seed_rope_bridge --steps 2 --trace-steps 1:2"), 2, "need --trace");
   // 10,000 steps of a long chain unfiltered would be gigabytes: refused, with the way out.
-  expectOneLineError(run("run heavy_rope --steps 100000" + trace), 1, "--trace-steps A:B");
+  expectOneLineError(run("run heavy_rope --steps 100000" + trace), 2, "--trace-steps A:B");
   EXPECT_TRUE(filesInDir().empty());
 }
 
@@ -321,10 +321,10 @@ TEST_F(Cli, SnapshotInsideAStep) {
   EXPECT_NE(r.out.find("inside step 1, after iteration 10"), std::string::npos) << r.out;
   EXPECT_TRUE(startsWith(readAll(out), pngSignature));
   fs::remove(out);
-  expectOneLineError(run("snapshot seed_rope_bridge --step 1 --iteration 11 --out " + out.string()), 1, "10 iterations");
-  expectOneLineError(run("snapshot seed_rope_bridge --step 0 --iteration 1 --out " + out.string()), 1, "--iteration");
-  expectOneLineError(run("snapshot seed_rope_bridge --overlay panel --out " + out.string()), 1, "--overlay");
-  expectOneLineError(run("snapshot seed_rope_bridge --highlight rod99 --out " + out.string()), 1, "'rod99'");
+  expectOneLineError(run("snapshot seed_rope_bridge --step 1 --iteration 11 --out " + out.string()), 2, "10 iterations");
+  expectOneLineError(run("snapshot seed_rope_bridge --step 0 --iteration 1 --out " + out.string()), 2, "--iteration");
+  expectOneLineError(run("snapshot seed_rope_bridge --overlay panel --out " + out.string()), 2, "--overlay");
+  expectOneLineError(run("snapshot seed_rope_bridge --highlight rod99 --out " + out.string()), 2, "'rod99'");
   EXPECT_EQ(run("snapshot seed_rope_bridge --iteration 2 --out " + out.string()).status, 2);  // needs --step
   EXPECT_TRUE(filesInDir().empty());
 }
@@ -344,9 +344,9 @@ TEST_F(Cli, CompareRunsEachSolverAndPrintsATable) {
   for (const char* solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct", "tutorial"}) {
     EXPECT_NE(r.out.find(std::string("| ") + solver + " |"), std::string::npos) << solver;
   }
-  expectOneLineError(run("run pendulum --compare gauss-seidel,magic"), 1, "magic");
-  expectOneLineError(run("run pendulum --compare direct --state-out " + (dir_ / "s.json").string()), 1, "--compare");
-  expectOneLineError(run("run pendulum --relaxation 5"), 1, "--relaxation");
+  expectOneLineError(run("run pendulum --compare gauss-seidel,magic"), 2, "magic");
+  expectOneLineError(run("run pendulum --compare direct --state-out " + (dir_ / "s.json").string()), 2, "--compare");
+  expectOneLineError(run("run pendulum --relaxation 5"), 2, "--relaxation");
   EXPECT_EQ(run("run pendulum --order sideways").status, 2);
   EXPECT_TRUE(filesInDir().empty());
 }

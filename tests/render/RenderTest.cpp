@@ -16,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sandbox/CommandLine.h"
 #include "sandbox/SnapshotCommand.h"
 #include "sandbox/render/Image.h"
 
@@ -40,14 +41,19 @@ void writeFile(const fs::path& path, const std::string& bytes) {
   out << bytes;
 }
 
+// A snapshot as `sandbox snapshot SCENE ARGUMENTS...` asks for it (the PNG is not written:
+// the frame is what is compared).
+Snapshot snapshotOf(const std::string& scene, const std::vector<std::string>& arguments) {
+  std::vector<std::string> words = {"sandbox", "snapshot", scene, "--out", "unused.png"};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<const char*> argv;
+  for (const std::string& word : words) argv.push_back(word.c_str());
+  return takeSnapshot(std::get<SnapshotPlan>(parseCommandLine(int(argv.size()), argv.data())));
+}
+
 Snapshot renderScene(const std::string& file, long step) {
-  SnapshotOptions options;
-  options.scene = (sceneDir / file).string();
-  options.step = step;
-  options.frame.size = "640x360";
-  options.frame.overlay = "text";
-  options.frame.labels = "all";
-  return takeSnapshot(options);
+  return snapshotOf((sceneDir / file).string(),
+                    {"--step", std::to_string(step), "--size", "640x360", "--overlay", "--labels", "all"});
 }
 
 // The frame against its golden image: exact on the renderer that made the golden
@@ -87,14 +93,8 @@ TEST(GoldenImage, Scene3D) { expectMatchesGolden(renderScene("primitives_3d.json
 // The solver panel off-screen, stopped inside the tutorial's rope bridge: step 1 after
 // its third iteration, rod5 selected (its row highlighted, its force drawn).
 TEST(GoldenImage, SolverPanel) {
-  SnapshotOptions options;
-  options.scene = "seed_rope_bridge";
-  options.step = 1;
-  options.iteration = 3;
-  options.frame.size = "960x600";
-  options.frame.overlay = "solver";
-  options.frame.highlight = "rod5";
-  const Snapshot frame = takeSnapshot(options);
+  const Snapshot frame = snapshotOf("seed_rope_bridge", {"--step", "1", "--iteration", "3", "--size", "960x600",
+                                                        "--overlay", "solver", "--highlight", "rod5"});
   EXPECT_EQ(frame.step, 0);
   EXPECT_EQ(frame.iteration, 3);
   expectMatchesGolden(frame, "solver_panel");
@@ -104,12 +104,7 @@ TEST(GoldenImage, SolverPanel) {
 // girder's corner (step 147, t = 2.45 s, replayed from its timeline), and the loaded
 // bridge with its crate resting in the planks' V (step 180, t = 3 s).
 Snapshot demoFrame(const std::string& scene, long step) {
-  SnapshotOptions options;
-  options.scene = scene;
-  options.step = step;
-  options.frame.size = "960x540";
-  options.frame.overlay = "text";
-  return takeSnapshot(options);
+  return snapshotOf(scene, {"--step", std::to_string(step), "--size", "960x540", "--overlay"});
 }
 
 TEST(GoldenImage, NinjaRopeMidSwing) { expectMatchesGolden(demoFrame("ninja_rope", 147), "ninja_rope_mid_swing"); }
@@ -141,10 +136,7 @@ TEST(BlankFrame, OneColourAndNearlyOneColourFramesAreEmpty) {
 
 TEST(BlankFrame, EveryBuiltInSceneDrawsSomething) {
   for (const char* scene : {"seed_rope_bridge", "pendulum", "ninja_rope_swing", "hanging_chain", "ball_and_chain"}) {
-    SnapshotOptions options;
-    options.scene = scene;
-    options.frame.size = "160x90";
-    const Snapshot frame = takeSnapshot(options);
+    const Snapshot frame = snapshotOf(scene, {"--size", "160x90"});
     const render::ImageContent content = render::describeContent(frame.image);
     EXPECT_FALSE(content.looksEmpty()) << scene << ": " << content.distinctColours << " colours";
   }

@@ -74,6 +74,7 @@ add_library(tether_sandbox STATIC
   SolverComparison.cpp
   SolverLab.cpp
   StateWriter.cpp
+  TraceLines.cpp
   TraceWriter.cpp
   VideoEncoder.cpp
   ViewCommand.cpp

@@ -2,7 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "physics/scene/SceneLoader.h"
 #include "physics/solvers/SolverFactory.h"
@@ -13,8 +15,24 @@
 namespace tether::sandbox {
 
 namespace {
+
 constexpr long maxSteps = 1'000'000'000'000L;
+
+// The words the text options take; the command line and overriddenSettings both check them.
+const std::vector<std::string> onOrOff = {"on", "off"};
+const std::vector<std::string> stabilisationNames = {"baumgarte", "none", "position"};
+const std::vector<std::string> orderNames = {"forward", "reverse", "shuffled"};
+
+void checkChoice(const std::optional<std::string>& value, const char* option, const std::vector<std::string>& names) {
+  if (!value || std::find(names.begin(), names.end(), *value) != names.end()) return;
+  std::string expected;
+  for (size_t i = 0; i < names.size(); ++i) {
+    expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  }
+  throw CommandError(std::string(option) + ": expected " + expected + ", got '" + *value + "'");
 }
+
+}  // namespace
 
 void addSimulationOptions(CLI::App& command, SimulationOptions& o, bool withDuration) {
   if (withDuration) {
@@ -26,14 +44,14 @@ void addSimulationOptions(CLI::App& command, SimulationOptions& o, bool withDura
   command.add_option("--iterations", o.iterations, "Solver iterations per substep");
   command.add_option("--substeps", o.substeps, "Substeps per step");
   command.add_option("--beta", o.beta, "Baumgarte factor, 0 to 1");
-  command.add_option("--warm-start", o.warmStart, "on or off")->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--warm-start", o.warmStart, "on or off")->check(CLI::IsMember(onOrOff));
   command.add_option("--stabilisation,--stabilization", o.stabilisation, "baumgarte, none or position")
-      ->check(CLI::IsMember({"baumgarte", "none", "position"}));
+      ->check(CLI::IsMember(stabilisationNames));
   command.add_option("--position-iterations", o.positionIterations, "Position iterations (position projection)");
   command.add_option("--accumulate", o.accumulate, "Clamp the accumulated impulse: on or off")
-      ->check(CLI::IsMember({"on", "off"}));
+      ->check(CLI::IsMember(onOrOff));
   command.add_option("--order", o.order, "Gauss-Seidel row order: forward, reverse or shuffled")
-      ->check(CLI::IsMember({"forward", "reverse", "shuffled"}));
+      ->check(CLI::IsMember(orderNames));
   command.add_option("--seed", o.seed, "Seed of the shuffled order");
   command.add_option("--relaxation", o.relaxation, "Jacobi relaxation omega, 0 to 2");
   command.add_option("--hertz", o.hertz, "Soft step: stiffness in hertz");
@@ -44,6 +62,11 @@ void addSimulationOptions(CLI::App& command, SimulationOptions& o, bool withDura
 template <int D>
 WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const SimulationOptions& o) {
   WorldSettings<D> s = sceneSettings;
+  // The command line checks these words as it parses; other callers (Python) are checked here.
+  checkChoice(o.warmStart, "--warm-start", onOrOff);
+  checkChoice(o.stabilisation, "--stabilisation", stabilisationNames);
+  checkChoice(o.accumulate, "--accumulate", onOrOff);
+  checkChoice(o.order, "--order", orderNames);
   if (o.dt) {
     if (!(*o.dt > 0.0) || !std::isfinite(*o.dt)) {
       throw CommandError("--dt: expected a positive number of seconds, got " + formatNumber(*o.dt));
@@ -115,16 +138,24 @@ long stepsToRun(const SimulationOptions& o, const SceneInfo& info, double dt) {
   return std::max(0L, long(steps));
 }
 
-Scene loadSceneWithOptions(const std::string& sceneArgument, const SimulationOptions& options) {
+Scene loadSceneFile(const std::string& sceneArgument) {
   const std::string path = resolveScenePath(sceneArgument);
+  return loadScene(readTextFile(path), path);
+}
+
+void applySimulationOptions(Scene& scene, const SimulationOptions& options) {
+  std::visit([&](auto& world) { world.setSettings(overriddenSettings(world.settings(), options)); }, scene.world);
+}
+
+Scene loadSceneWithOptions(const std::string& sceneArgument, const SimulationOptions& options) {
   Scene scene = [&] {
     try {
-      return loadScene(readTextFile(path), path);
+      return loadSceneFile(sceneArgument);
     } catch (const SceneError& e) {
       throw CommandError(e.what());
     }
   }();
-  std::visit([&](auto& world) { world.setSettings(overriddenSettings(world.settings(), options)); }, scene.world);
+  applySimulationOptions(scene, options);
   return scene;
 }
 

@@ -49,6 +49,13 @@ long stepsToRun(const SimulationOptions& options, const SceneInfo& info, double 
 // Throws CommandError.
 Scene loadSceneWithOptions(const std::string& scene, const SimulationOptions& options);
 
+// The two halves of loadSceneWithOptions, for a caller that keeps a SceneError's file
+// and field (the Python module). Throws CommandError when SCENE names no readable file
+// and SceneError for what is wrong inside it.
+Scene loadSceneFile(const std::string& scene);
+// The options applied to the scene's settings. Throws CommandError.
+void applySimulationOptions(Scene& scene, const SimulationOptions& options);
+
 }  // namespace tether::sandbox
 
 namespace tether::sandbox {

@@ -52,32 +52,45 @@ Snapshot takeSnapshot(const SnapshotOptions& o) {
           }
           for (int k = 0; k < *o.iteration; ++k) world.advanceIteration();
         }
-        OffscreenFrames frames(settings);
-        const render::DrawList list = buildDrawList(world, settings.draw);
-        // Framed like the scene's video and its window: on the whole run.
-        const long framing = framingSteps(o.simulation, scene.info, world.settings().dt, steps);
-        const FrameView view = frameView(scene.info.camera, boundsOverRun(o.scene, o.simulation, framing, 1, settings.draw),
-                                         list.dimension, settings.width, settings.height);
-        Snapshot snapshot;
-        if (settings.solverPanel) {
-          SolverPanelState panel;
-          panel.running = false;
-          panel.selectedConstraint = settings.draw.highlightConstraint;
-          const auto drawPanel = [&] { drawSolverPanel(world, lab, panel); };
-          frames.render(list, view, drawPanel);  // ImGui lays tables out in the frame before
-          snapshot.image = frames.render(list, view, drawPanel);
-        } else {
-          snapshot.image = frames.render(list, view);
-        }
-        snapshot.sceneName = scene.info.name;
-        snapshot.time = world.time();
-        snapshot.step = world.stepCount();
+        Snapshot snapshot = renderWorld(world, lab, settings, o.scene, o.simulation, scene.info);
         snapshot.iteration = o.iteration.value_or(0);
-        snapshot.renderer = frames.rendererDescription();
         return snapshot;
       },
       scene.world);
 }
+
+template <int D>
+Snapshot renderWorld(const World<D>& world, const SolverLab& lab, const FrameSettings& settings,
+                     const std::string& sceneArgument, const SimulationOptions& simulation, const SceneInfo& info) {
+  OffscreenFrames frames(settings);
+  const render::DrawList list = buildDrawList(world, settings.draw);
+  // Framed like the scene's video and its window: on the whole run.
+  const long stepsShown = world.atStepStart() ? world.stepCount() : world.stepCount() + 1;
+  const long framing = framingSteps(simulation, info, world.settings().dt, stepsShown);
+  const FrameView view = frameView(info.camera, boundsOverRun(sceneArgument, simulation, framing, 1, settings.draw),
+                                   list.dimension, settings.width, settings.height);
+  Snapshot snapshot;
+  if (settings.solverPanel) {
+    SolverPanelState panel;
+    panel.running = false;
+    panel.selectedConstraint = settings.draw.highlightConstraint;
+    const auto drawPanel = [&] { drawSolverPanel(world, lab, panel); };
+    frames.render(list, view, drawPanel);  // ImGui lays tables out in the frame before
+    snapshot.image = frames.render(list, view, drawPanel);
+  } else {
+    snapshot.image = frames.render(list, view);
+  }
+  snapshot.sceneName = info.name;
+  snapshot.time = world.time();
+  snapshot.step = world.stepCount();
+  snapshot.renderer = frames.rendererDescription();
+  return snapshot;
+}
+
+template Snapshot renderWorld<2>(const World<2>&, const SolverLab&, const FrameSettings&, const std::string&,
+                                 const SimulationOptions&, const SceneInfo&);
+template Snapshot renderWorld<3>(const World<3>&, const SolverLab&, const FrameSettings&, const std::string&,
+                                 const SimulationOptions&, const SceneInfo&);
 
 int snapshotCommand(const SnapshotOptions& o) {
   OutputFile out(o.out, "snapshot");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sandbox/FrameOptions.h"
+#include "sandbox/SolverLab.h"
 #include "sandbox/render/Image.h"
 #include "sandbox/SimulationOptions.h"
 
@@ -33,6 +34,14 @@ struct Snapshot {
 
 // Simulates to the moment and renders it. Throws CommandError.
 Snapshot takeSnapshot(const SnapshotOptions& options);
+
+// The frame of a world as it is now, between steps or inside one, framed like every
+// picture of its scene: on the whole run of SCENE under these options (boundsOverRun
+// over framingSteps). With settings.solverPanel, the solver panel is drawn from lab,
+// attached to the world before the step shown began. Throws CommandError.
+template <int D>
+Snapshot renderWorld(const World<D>& world, const SolverLab& lab, const FrameSettings& settings,
+                     const std::string& scene, const SimulationOptions& simulation, const SceneInfo& info);
 
 void addSnapshotCommand(CLI::App& app, SnapshotOptions& options);
 int snapshotCommand(const SnapshotOptions& options);

@@ -25,6 +25,9 @@ class SolverLab final : public TraceSink {
   int rowInConstraint(int row) const { return rowInConstraint_[size_t(row)]; }
   const std::string& constraintName(int row) const { return names_[size_t(constraintOfRow_[size_t(row)])]; }
 
+  // Where the records of this substep were made (step, substep, the last iteration and
+  // its phase); step 0 before the first record.
+  const TracePoint& where() const { return where_; }
   // How many iterations of this substep have been recorded.
   int iterationsRecorded() const { return iterationOfRecord_.empty() ? 0 : iterationOfRecord_.back(); }
   // The last record of a row in this substep, or nullptr before its first iteration.

@@ -9,6 +9,10 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Position-independent code everywhere, so the same libraries link into the program and
+# into the Python module (a shared object); the program and Python then run one build of
+# the physics, bit for bit.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings are errors in CI (the CI environment sets CI=true).
 if(DEFINED ENV{CI})
@@ -20,6 +24,7 @@ option(TETHER_WERROR "Treat compiler warnings as errors" ${tether_werror_default
 option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TETHER_SANITIZER_SUITE "Add a test that builds and runs the suite under ASan+UBSan" ON)
 option(TETHER_BUILD_TESTS "Build the test suite" ON)
+option(TETHER_PYTHON "Build the Python module (needs pybind11 and numpy; off when they are missing)" ON)
 
 add_library(tether_warnings INTERFACE)
 target_compile_options(tether_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -47,6 +52,9 @@ set(TETHER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(physics)
 add_subdirectory(sandbox)
+if(TETHER_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(TETHER_BUILD_TESTS)
   enable_testing()

@@ -85,3 +85,25 @@ if(benchmark_FOUND AND TETHER_BUILD_BENCHMARKS)
   target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(render_bench PRIVATE tether_sandbox benchmark::benchmark tether_warnings)
 endif()
+
+# Python: the module against the command line's own output files (state, trace, PNG,
+# messages), and the notebook in examples/ executed cell by cell. One CTest test per
+# file of tests/python, run by the interpreter the module was built for.
+if(TARGET tether_python)
+  execute_process(COMMAND ${TETHER_PYTHON_EXECUTABLE} -c "import pytest"
+                  RESULT_VARIABLE pytest_result OUTPUT_QUIET ERROR_QUIET)
+  if(pytest_result EQUAL 0)
+    file(GLOB python_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file ${python_test_files})
+      get_filename_component(test_name ${test_file} NAME_WE)
+      string(REGEX REPLACE "^test_" "python_" test_name ${test_name})
+      add_test(NAME ${test_name}
+        COMMAND ${TETHER_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+      set_tests_properties(${test_name} PROPERTIES
+        TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=${TETHER_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;SANDBOX_EXECUTABLE=$<TARGET_FILE:sandbox>;JUPYTER_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/jupyter_runtime;IPYTHONDIR=${CMAKE_CURRENT_BINARY_DIR}/ipython")
+    endforeach()
+  else()
+    message(STATUS "Python tests: not run, pytest missing for ${TETHER_PYTHON_EXECUTABLE} (python3-pytest)")
+  endif()
+endif()

@@ -11,8 +11,11 @@ function(run_step)
   endif()
 endfunction()
 
+# Without the Python module: an ASan-built extension cannot load into an uninstrumented
+# Python interpreter.
 run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}
   -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DTETHER_SANITIZE=ON -DTETHER_SANITIZER_SUITE=OFF -DTETHER_BUILD_BENCHMARKS=OFF
+  -DTETHER_PYTHON=OFF
   -DTETHER_WERROR=${WERROR})
 run_step(${CMAKE_COMMAND} --build ${BINARY_DIR} -j 2)
 run_step(${CMAKE_CTEST_COMMAND} --test-dir ${BINARY_DIR} --output-on-failure -j 2)

@@ -322,7 +322,7 @@ PYBIND11_MODULE(tether, m) {
 
   py::class_<PythonWorld>(m, "World",
                           "A scene's world, made by tether.load(): step it, stop inside a step, read its rows and "
-                          "bodies, render it.")
+                          "bodies, render it. Use a world from one thread at a time.")
       .def(
           "step",
           [](PythonWorld& world, long n) {

@@ -314,7 +314,7 @@ PYBIND11_MODULE(tether, m) {
         SimulationOptions options;
         tether::python::readSettings(settings, options, true, "compare");
         const std::string path = pathText(scene);
-        PythonWorld(path, options);  // SceneError and bad settings before any run
+        [[maybe_unused]] const PythonWorld loaded(path, options);  // SceneError, bad settings: before any run
         return comparison(path, options, solvers, asFrame);
       },
       py::arg("scene_or_path"), py::arg("solvers") = "all", py::kw_only(), py::arg("as_frame") = py::none(),

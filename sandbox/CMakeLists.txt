@@ -61,6 +61,7 @@ target_link_libraries(tether_render
 add_library(tether_sandbox STATIC
   CommandError.cpp
   CommandLine.cpp
+  FrameOptions.cpp
   FrameRecorder.cpp
   FrameView.cpp
   Interruption.cpp
@@ -79,6 +80,7 @@ add_library(tether_sandbox STATIC
   Spelling.cpp
   StateReader.cpp
   StateWriter.cpp
+  TraceLines.cpp
   TraceWriter.cpp
   VideoEncoder.cpp
   ViewCommand.cpp

@@ -25,15 +25,6 @@ struct RawSimulation {
   std::optional<std::string> warmStart, accumulate;  // on | off
 };
 
-struct RawLook {
-  std::string size;                // "WxH"; empty: the command's default
-  std::string overlay;             // "" (with --overlay given: "text"), "text" or "solver"
-  CLI::Option* overlayOption = nullptr;
-  std::string highlight;
-  std::string colourBy = "error";  // type | error | lambda
-  std::string labels = "none";     // none | bodies | constraints | all
-};
-
 void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
   SimulationOptions& v = o.values;
   if (withDuration) {
@@ -69,58 +60,17 @@ SimulationOptions checkedSimulation(const RawSimulation& o) {
 }
 
 // The options of how frames look; returns them so a command can ask which were given.
-std::vector<CLI::Option*> addLook(CLI::App& command, RawLook& o) {
+std::vector<CLI::Option*> addLook(CLI::App& command, FrameLook& o) {
   return {command.add_option("--size", o.size, "Frame size WxH (default 1280x720; a GIF alone 640x360)"),
-          o.overlayOption = command
-                                .add_option("--overlay", o.overlay,
-                                            "Overlay scene name, time, solver settings and max |C|; `--overlay solver` "
-                                            "adds the solver panel (snapshot)")
-                                ->expected(0, 1)
-                                ->type_name("[solver]"),
+          command
+              .add_option("--overlay", o.overlay,
+                          "Overlay scene name, time, solver settings and max |C|; `--overlay solver` adds the solver "
+                          "panel (snapshot)")
+              ->expected(0, 1)
+              ->type_name("[solver]"),
           command.add_option("--highlight", o.highlight, "Highlight this constraint and draw its force"),
           command.add_option("--colour-by,--color-by", o.colourBy, "Colour constraints by: type, error or lambda"),
           command.add_option("--labels", o.labels, "Draw names and values: none, bodies, constraints or all")};
-}
-
-constexpr int maxFrameSide = 4096;  // 4x multisampled, a 4096x4096 frame takes 512 MB
-
-// "1280x720" -> 1280, 720; false unless both are whole numbers from 16 to maxFrameSide.
-bool parseSize(const std::string& text, int& width, int& height) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos) return false;
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  auto [afterWidth, e1] = std::from_chars(begin, begin + x, width);
-  auto [afterHeight, e2] = std::from_chars(begin + x + 1, end, height);
-  return e1 == std::errc() && e2 == std::errc() && afterWidth == begin + x && afterHeight == end && width >= 16 &&
-         height >= 16 && width <= maxFrameSide && height <= maxFrameSide;
-}
-
-FrameSettings checkedLook(const RawLook& o, int defaultWidth, int defaultHeight) {
-  FrameSettings s;
-  s.width = defaultWidth;
-  s.height = defaultHeight;
-  if (!o.size.empty() && !parseSize(o.size, s.width, s.height)) {
-    usage("--size: expected WIDTHxHEIGHT in pixels, each from 16 to " + std::to_string(maxFrameSide) +
-          " (for example 1280x720), got '" + o.size + "'");
-  }
-  if (!parseColourBy(o.colourBy, s.draw.colourBy)) {
-    usage("--colour-by: expected type, error or lambda, got '" + o.colourBy + "'");
-  }
-  if (o.labels != "none" && o.labels != "bodies" && o.labels != "constraints" && o.labels != "all") {
-    usage("--labels: expected none, bodies, constraints or all, got '" + o.labels + "'");
-  }
-  s.draw.bodyLabels = o.labels == "bodies" || o.labels == "all";
-  s.draw.constraintLabels = o.labels == "constraints" || o.labels == "all";
-  const bool overlay = o.overlayOption && o.overlayOption->count() > 0;
-  if (overlay && !o.overlay.empty() && o.overlay != "text" && o.overlay != "solver") {
-    usage("--overlay: expected nothing, 'text' or 'solver', got '" + o.overlay +
-          "' (a scene name goes before the options)");
-  }
-  s.draw.overlay = overlay;
-  s.solverPanel = overlay && o.overlay == "solver";
-  s.highlight = o.highlight;
-  return s;
 }
 
 // A file name an option was given: not empty.
@@ -173,7 +123,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
   // run
   RunPlan run;
   RawSimulation runSimulation;
-  RawLook runLook;
+  FrameLook runLook;
   std::string traceSteps, traceConstraints, compare;
   CLI::App* runCommand = app.add_subcommand("run", "Simulate a scene headless");
   runCommand->add_option("scene", run.scene, "Scene file or built-in scene name")->required();
@@ -197,7 +147,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
   // snapshot
   SnapshotPlan snapshot;
   RawSimulation snapshotSimulation;
-  RawLook snapshotLook;
+  FrameLook snapshotLook;
   CLI::App* snapshotCommand = app.add_subcommand("snapshot", "Render one frame of a scene to PNG (off-screen)");
   snapshotCommand->add_option("scene", snapshot.scene, "Scene file or built-in scene name")->required();
   auto* out = snapshotCommand->add_option("--out", snapshot.out, "PNG file to write")->required();
@@ -212,7 +162,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
   // view
   ViewPlan view;
   RawSimulation viewSimulation;
-  RawLook viewLook;
+  FrameLook viewLook;
   CLI::App* viewCommand = app.add_subcommand("view", "Open a scene in a window with the control panel");
   viewCommand->add_option("scene", view.scene, "Scene file or built-in scene name")->required();
   auto* screenshot = viewCommand->add_option("--screenshot", view.screenshot, "With --exit-after: capture the window to this PNG");
@@ -298,7 +248,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
     }
     // A GIF at 1280x720 is large; alone it defaults to half that.
     const bool gifOnly = frames->count() == 0 && videoFormat(run.frames.video) == "gif";
-    run.look = checkedLook(runLook, gifOnly ? 640 : 1280, gifOnly ? 360 : 720);
+    run.look = checkedFrameSettings(runLook, gifOnly ? 640 : 1280, gifOnly ? 360 : 720);
     if (run.look.solverPanel) {
       usage("--overlay solver: frames of a run show the text overlay only; the solver panel is in "
             "`sandbox snapshot SCENE --step N --iteration K --overlay solver` and `sandbox view`");
@@ -329,7 +279,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
     if (snapshot.iteration && (*snapshot.iteration < 1 || !snapshot.step || *snapshot.step < 1)) {
       usage("--iteration: expected --step N >= 1 and --iteration K >= 1 (iterations count from 1)");
     }
-    snapshot.look = checkedLook(snapshotLook, 1280, 720);
+    snapshot.look = checkedFrameSettings(snapshotLook, 1280, 720);
     return snapshot;
   }
 
@@ -341,7 +291,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
     if (!view.screenshot.empty() && !endsWithPng(view.screenshot)) {
       usage("--screenshot: expected a file ending in .png, got '" + view.screenshot + "'");
     }
-    view.look = checkedLook(viewLook, 1280, 720);
+    view.look = checkedFrameSettings(viewLook, 1280, 720);
     return view;
   }
 

@@ -107,16 +107,24 @@ long stepsToRun(const SimulationOptions& o, const SceneInfo& info, double dt) {
   return std::max(0L, long(steps));
 }
 
-Scene loadSceneWithOptions(const std::string& sceneArgument, const SimulationOptions& options) {
+Scene loadSceneFile(const std::string& sceneArgument) {
   const std::string path = resolveScenePath(sceneArgument);
+  return loadScene(readTextFile(path), path);
+}
+
+void applySimulationOptions(Scene& scene, const SimulationOptions& options) {
+  std::visit([&](auto& world) { world.setSettings(overriddenSettings(world.settings(), options)); }, scene.world);
+}
+
+Scene loadSceneWithOptions(const std::string& sceneArgument, const SimulationOptions& options) {
   Scene scene = [&] {
     try {
-      return loadScene(readTextFile(path), path);
+      return loadSceneFile(sceneArgument);
     } catch (const SceneError& e) {
       throw CommandError(e.what());
     }
   }();
-  std::visit([&](auto& world) { world.setSettings(overriddenSettings(world.settings(), options)); }, scene.world);
+  applySimulationOptions(scene, options);
   return scene;
 }
 

@@ -47,6 +47,13 @@ long stepsToRun(const SimulationOptions& options, const SceneInfo& info, double 
 // Loads SCENE (a path or a built-in name) with the overrides applied. Throws CommandError.
 Scene loadSceneWithOptions(const std::string& scene, const SimulationOptions& options);
 
+// The two halves of loadSceneWithOptions, for a caller that keeps a SceneError's file
+// and field (the Python module). Throws CommandError when SCENE names no readable file
+// and SceneError for what is wrong inside it.
+Scene loadSceneFile(const std::string& scene);
+// The options applied to the scene's settings (checked already: checkSimulationOptions).
+void applySimulationOptions(Scene& scene, const SimulationOptions& options);
+
 // The most work a run may do without --allow-long-run: row-iterations (steps x substeps x
 // iterations x rows), a few minutes at tens of nanoseconds each.
 constexpr double maxRunWork = 2e10;

@@ -1,5 +1,7 @@
 #include "sandbox/FrameView.h"
 
+#include "sandbox/Interruption.h"
+
 namespace tether::sandbox {
 
 FrameView frameView(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, int dimension, int width, int height) {
@@ -21,6 +23,7 @@ Eigen::AlignedBox3f boundsOverRun(const std::string& sceneArgument, const Simula
       [&](auto& world) {
         Eigen::AlignedBox3f bounds = buildDrawList(world, draw).bounds;
         for (long i = 1; i <= steps; ++i) {
+          throwIfInterrupted();
           world.step();
           if (!world.isFinite()) break;  // the real run reports it
           if (i % every == 0 || i == steps) {

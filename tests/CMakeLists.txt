@@ -39,7 +39,7 @@ tether_test_suite(scene_tests
 )
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
-add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp)
+add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp cli/FaultTest.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(cli_tests PRIVATE
   SANDBOX_EXECUTABLE="$<TARGET_FILE:sandbox>"

@@ -25,6 +25,8 @@ option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(TETHER_SANITIZER_SUITE "Add a test that builds and runs the suite under ASan+UBSan" ON)
 option(TETHER_BUILD_TESTS "Build the test suite" ON)
 option(TETHER_PYTHON "Build the Python module (needs pybind11 and numpy; off when they are missing)" ON)
+# The scene loader's libFuzzer target alone (with clang; tests/RunFuzzer.cmake sets this).
+option(TETHER_FUZZ "Build only the physics library and the scene loader's fuzz target" OFF)
 
 add_library(tether_warnings INTERFACE)
 target_compile_options(tether_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -37,10 +39,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(tether_warnings INTERFACE -Wno-restrict)
 endif()
-if(TETHER_SANITIZE)
+if(TETHER_SANITIZE OR TETHER_FUZZ)
   target_compile_options(tether_warnings INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(tether_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(TETHER_FUZZ)  # coverage for the fuzzer in every library, not only the target
+  target_compile_options(tether_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -51,6 +56,10 @@ find_package(CLI11 REQUIRED)
 set(TETHER_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(physics)
+if(TETHER_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(sandbox)
 if(TETHER_PYTHON)
   add_subdirectory(python)

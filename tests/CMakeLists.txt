@@ -36,7 +36,9 @@ tether_test_suite(scene_tests
   scene/SceneLoaderTest.cpp
   scene/SceneErrorTest.cpp
   scene/BuiltinScenesTest.cpp
+  scene/FuzzRegressionTest.cpp
 )
+target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
 add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp cli/FaultTest.cpp)
@@ -69,6 +71,22 @@ if(TETHER_SANITIZER_SUITE AND NOT TETHER_SANITIZE)
       -DSUPPRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt
       -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSanitizerSuite.cmake)
   set_tests_properties(sanitizers_asan_ubsan PROPERTIES TIMEOUT 1500)
+endif()
+
+# The scene loader fuzzed for a bounded time (clang's libFuzzer, with ASan and UBSan), in
+# its own build folder; TETHER_FUZZ_SECONDS longer by hand.
+find_program(TETHER_CLANG NAMES clang++-14 clang++)
+set(TETHER_FUZZ_SECONDS 45 CACHE STRING "How long the test suite fuzzes the scene loader")
+if(TETHER_CLANG AND NOT TETHER_SANITIZE)
+  add_test(NAME fuzz_scene_loader
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+      -DBINARY_DIR=${CMAKE_BINARY_DIR}/fuzz
+      -DCLANG=${TETHER_CLANG}
+      -DSECONDS=${TETHER_FUZZ_SECONDS}
+      -DWERROR=${TETHER_WERROR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake)
+  set_tests_properties(fuzz_scene_loader PROPERTIES TIMEOUT 900)
 endif()
 
 # Micro-benchmarks (built, not run by ctest; the sanitizer suite leaves them out).

@@ -1,0 +1,32 @@
+// A libFuzzer target (clang -fsanitize=fuzzer, with ASan and UBSan) for the scene loader:
+// any text at all goes in; what may come out is a world or a SceneError. A crash, a
+// sanitizer report, a hang, or any other exception is a finding: the input that caused
+// it goes to tests/data/fuzz_regressions/ once fixed, where FuzzRegressionTest keeps it.
+// A loaded world is stepped a little too (contacts, controllers, every solver it names).
+//
+// Run by the test suite for a bounded time (tests/RunFuzzer.cmake); by hand:
+//   build/fuzz/tests/fuzz/fuzz_scene_loader -max_total_time=600 CORPUS_DIR
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "physics/scene/SceneLoader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    tether::Scene scene = tether::loadScene(text, "fuzz.json");
+    std::visit(
+        [](auto& world) {
+          // A few steps of a small world: what loads must also run (or diverge) safely.
+          if (world.bodies().size() > 64 || world.constraints().size() > 64) return;
+          const auto& s = world.settings().solver;
+          if (double(s.iterations) * s.substeps > 2000) return;
+          for (int i = 0; i < 3 && world.isFinite(); ++i) world.step();
+        },
+        scene.world);
+  } catch (const tether::SceneError&) {
+  }
+  return 0;
+}

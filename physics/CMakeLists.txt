@@ -15,7 +15,11 @@ add_library(tether_physics
   collision/Collide.cpp
   collision/ContactFinder.cpp
   collision/RayCast.cpp
+  collision/SegmentChain.cpp
   demos/NinjaRope.cpp
+  terrain/MarchingSquares.cpp
+  terrain/OutlineSimplify.cpp
+  terrain/Terrain.cpp
   world/World.cpp
   world/Measures.cpp
 )

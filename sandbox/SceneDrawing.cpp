@@ -48,7 +48,8 @@ float bodyRadius(const Body<D>& body) {
     case ShapeType::Sphere: return float(body.shape.radius);
     case ShapeType::Capsule: return float(body.shape.radius + body.shape.halfLength);
     case ShapeType::Point:
-    case ShapeType::Plane: return 0.0f;  // unbounded: it does not frame the scene
+    case ShapeType::Plane:  // unbounded: it does not frame the scene
+    case ShapeType::Chain: return 0.0f;
   }
   return 0.0f;
 }
@@ -122,6 +123,7 @@ void addBody(render::DrawList& list, const Body<D>& body, const Scale& scale) {
       list.boxes.push_back({centre - thickness * normal, along, half, colour});
       return;
     }
+    case ShapeType::Chain: return;  // not drawn yet
   }
   const float r = std::max(bodyRadius(body), scale.point);
   list.bounds.extend(centre - Vec3::Constant(r));

@@ -29,6 +29,7 @@ tether_test_suite(physics_tests
   physics/JointTest.cpp
   physics/ContactTest.cpp
   physics/NinjaRopeTest.cpp
+  physics/MarchingSquaresTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

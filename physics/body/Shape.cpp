@@ -17,7 +17,8 @@ double shapeMeasure<2>(const Shape<2>& s) {
     case ShapeType::Sphere: return pi * s.radius * s.radius;
     case ShapeType::Capsule: return 4.0 * s.radius * s.halfLength + pi * s.radius * s.radius;
     case ShapeType::Point:
-    case ShapeType::Plane: return 0.0;
+    case ShapeType::Plane:
+    case ShapeType::Chain: return 0.0;
   }
   return 0.0;
 }
@@ -30,7 +31,8 @@ double shapeMeasure<3>(const Shape<3>& s) {
     case ShapeType::Sphere: return 4.0 / 3.0 * pi * r * r * r;
     case ShapeType::Capsule: return 2.0 * s.halfLength * pi * r * r + 4.0 / 3.0 * pi * r * r * r;
     case ShapeType::Point:
-    case ShapeType::Plane: return 0.0;
+    case ShapeType::Plane:
+    case ShapeType::Chain: return 0.0;
   }
   return 0.0;
 }
@@ -58,7 +60,8 @@ double shapeInverseInertia<2>(const Shape<2>& s, double mass) {
       return inverseOrZero(inertia);
     }
     case ShapeType::Point:
-    case ShapeType::Plane: return 0.0;
+    case ShapeType::Plane:
+    case ShapeType::Chain: return 0.0;
   }
   return 0.0;
 }
@@ -95,7 +98,8 @@ Eigen::Vector3d shapeInverseInertia<3>(const Shape<3>& s, double mass) {
       break;
     }
     case ShapeType::Point:
-    case ShapeType::Plane: break;
+    case ShapeType::Plane:
+    case ShapeType::Chain: break;
   }
   return Eigen::Vector3d(inverseOrZero(inertia.x()), inverseOrZero(inertia.y()),
                          inverseOrZero(inertia.z()));

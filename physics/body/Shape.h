@@ -8,12 +8,18 @@
 //   point    nothing: a particle with mass but no extent and no rotation
 //   plane    the half space below the plane through the body's centre with the
 //            (body-frame) normal: static ground for contacts, no mass
+//   chain    2D only: closed loops of segments in the body frame, the outline of static
+//            ground such as a traced terrain (collision/SegmentChain.h); no mass
+
+#include <memory>
 
 #include "physics/math/Space.h"
 
 namespace tether {
 
-enum class ShapeType { Box, Sphere, Capsule, Point, Plane };
+enum class ShapeType { Box, Sphere, Capsule, Point, Plane, Chain };
+
+struct SegmentChain;
 
 template <int D>
 struct Shape {
@@ -24,6 +30,8 @@ struct Shape {
   double radius = 0.0;            // Sphere, Capsule
   double halfLength = 0.0;        // Capsule
   Vec normal = Vec::UnitY();      // Plane, body frame, unit
+  // Chain: shared, never changed once made (a terrain that changes makes a new one).
+  std::shared_ptr<const SegmentChain> chain = nullptr;
 
   static Shape box(const Vec& halfExtents) { return {ShapeType::Box, halfExtents, 0.0, 0.0}; }
   static Shape sphere(double radius) { return {ShapeType::Sphere, Vec::Zero(), radius, 0.0}; }
@@ -32,6 +40,9 @@ struct Shape {
   }
   static Shape point() { return {}; }
   static Shape plane(const Vec& normal) { return {ShapeType::Plane, Vec::Zero(), 0.0, 0.0, normal.normalized()}; }
+  static Shape segmentChain(std::shared_ptr<const SegmentChain> segments) {
+    return {ShapeType::Chain, Vec::Zero(), 0.0, 0.0, Vec::UnitY(), std::move(segments)};
+  }
 };
 
 // Area in 2D, volume in 3D (m^2 or m^3): mass = density * measure.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/collision/SegmentChain.h"
+
 namespace tether {
 
 namespace {
@@ -162,6 +164,49 @@ void boxBox(const Body<2>& a, int ia, const Body<2>& b, int ib, double margin, s
   }
 }
 
+// Circle B against chain A (2D): one contact per feature of the outline the circle is
+// in front of and within the margin of, in the circle centre's Voronoi regions of the
+// chain (Ericson, Real-Time Collision Detection, 5.1), one-sided:
+//   segment k from a to b, n its outward normal, c the centre (chain frame):
+//     d = (c - a) . n (height above the segment's line), t = (c - a) . e / |e|^2
+//     0 <= t <= 1: the face, normal n, separation d - r
+//   vertex k (t < 0 on segment k, t > 1 on the segment before it), convex only: the
+//     vertex itself, normal (c - v) / |c - v|, separation |c - v| - r
+// A concave vertex has no region of its own in the air: its two faces cover it. A centre
+// more than half a radius behind a segment's line is on the far side of the ground (a
+// thin wall's other face), not in it, and is left alone.
+void sphereChain(const Body<2>& ground, int ia, const Body<2>& circle, int ib, double margin,
+                 std::vector<ContactPoint<2>>& out) {
+  const SegmentChain& chain = *ground.shape.chain;
+  const double r = circle.shape.radius;
+  const Vec<2> c = ground.localPoint(circle.position);
+  const double reach = r + margin;
+  if ((c.array() < chain.low.array() - reach).any() || (c.array() > chain.high.array() + reach).any()) return;
+  auto add = [&](const Vec<2>& onChain, const Vec<2>& localNormal, double distance, int feature) {
+    const Vec<2> n = ground.arm(localNormal);
+    out.push_back({ia, ib, n, ground.worldPoint(onChain), Vec<2>(circle.position - r * n), distance - r, feature});
+  };
+  for (int k = 0; k < chain.segmentCount(); ++k) {
+    const Vec<2>& a = chain.segmentStart(k);
+    const Vec<2>& n = chain.normals[size_t(k)];
+    const Vec<2> fromA = c - a;
+    const double d = fromA.dot(n);
+    if (std::abs(d) > reach) continue;  // farther than that from every point of the segment
+    const Vec<2> e = chain.segmentEnd(k) - a;
+    const double along = fromA.dot(e);
+    if (along >= 0.0 && along <= e.squaredNorm()) {
+      if (d < -0.5 * r) continue;
+      add(Vec<2>(a + (along / e.squaredNorm()) * e), n, d, 1 + 2 * k);
+    } else if (along < 0.0 && chain.convex[size_t(k)]) {
+      const Vec<2> eBefore = a - chain.vertices[size_t(chain.previousVertex[size_t(k)])];
+      const double distance = fromA.norm();
+      if (fromA.dot(eBefore) > 0.0 && distance <= reach) {
+        add(a, distance > 0.0 ? Vec<2>(fromA / distance) : n, distance, 2 + 2 * k);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -177,6 +222,8 @@ bool collide(const Body<D>& a, int ia, const Body<D>& b, int ib, double margin, 
   else if (ta == ShapeType::Box && tb == ShapeType::Plane) boxPlane(b, ib, a, ia, margin, out);
   else if constexpr (D == 2) {
     if (ta == ShapeType::Box && tb == ShapeType::Box) boxBox(a, ia, b, ib, margin, out);
+    else if (ta == ShapeType::Chain && tb == ShapeType::Sphere) sphereChain(a, ia, b, ib, margin, out);
+    else if (ta == ShapeType::Sphere && tb == ShapeType::Chain) sphereChain(b, ib, a, ia, margin, out);
     else return false;
   } else {
     return false;

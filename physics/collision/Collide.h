@@ -1,7 +1,8 @@
 #pragma once
 // Narrow phase: where two shapes touch, or nearly touch. Only the pairs the demos need:
-// sphere-sphere, sphere-box, sphere-plane, box-plane (a circle is a 2D sphere), and box
-// against box in 2D. Box against box in 3D and capsules are not collided.
+// sphere-sphere, sphere-box, sphere-plane, box-plane (a circle is a 2D sphere), and in
+// 2D box against box and circle against a chain of segments (a traced terrain). Box
+// against box in 3D, boxes against chains, and capsules are not collided.
 //
 // A contact point has a normal n from A to B and a point on each surface; its
 // separation s = (pointB - pointA) . n is negative when the shapes overlap. Points

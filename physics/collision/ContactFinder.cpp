@@ -3,21 +3,38 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/collision/SegmentChain.h"
+
 namespace tether {
 
 namespace {
 
-bool collidable(ShapeType type) { return type == ShapeType::Sphere || type == ShapeType::Box || type == ShapeType::Plane; }
+bool collidable(ShapeType type) {
+  return type == ShapeType::Sphere || type == ShapeType::Box || type == ShapeType::Plane || type == ShapeType::Chain;
+}
 
-// Half the size of the body's bounding box along each world axis: a box's is
-// sum_j |R_kj| h_j.
+// The body's bounding box in world axes. A box's half size along world axis k is
+// sum_j |R_kj| h_j; a chain's box is its body-frame box, turned the same way about its
+// centre.
 template <int D>
-typename Space<D>::Vec halfBounds(const Body<D>& body) {
+void worldBounds(const Body<D>& body, typename Space<D>::Vec& low, typename Space<D>::Vec& high) {
   using Vec = typename Space<D>::Vec;
-  if (body.shape.type == ShapeType::Sphere) return Vec::Constant(body.shape.radius);
+  Vec centre = body.position, halfSize = body.shape.halfExtents;
+  if (body.shape.type == ShapeType::Sphere) halfSize = Vec::Constant(body.shape.radius);
+  if constexpr (D == 2) {
+    if (body.shape.type == ShapeType::Chain) {
+      centre = body.worldPoint(0.5 * (body.shape.chain->low + body.shape.chain->high));
+      halfSize = 0.5 * (body.shape.chain->high - body.shape.chain->low);
+    }
+  }
   Vec half = Vec::Zero();
-  for (int j = 0; j < D; ++j) half += body.arm(Vec(Vec::Unit(j) * body.shape.halfExtents[j])).cwiseAbs();
-  return half;
+  if (body.shape.type == ShapeType::Sphere) {
+    half = halfSize;
+  } else {
+    for (int j = 0; j < D; ++j) half += body.arm(Vec(Vec::Unit(j) * halfSize[j])).cwiseAbs();
+  }
+  low = centre - half;
+  high = centre + half;
 }
 
 }  // namespace
@@ -40,9 +57,7 @@ void ContactFinder<D>::find(std::span<const Body<D>> bodies, const std::unordere
       planes_.push_back(int(i));
       continue;
     }
-    const Vec half = halfBounds(body);
-    low[i] = body.position - half;
-    high[i] = body.position + half;
+    worldBounds(body, low[i], high[i]);
     sweep_.push_back({low[i].x(), high[i].x(), int(i)});
   }
   std::sort(sweep_.begin(), sweep_.end(), [](const Entry& a, const Entry& b) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/collision/SegmentChain.h"
+
 namespace tether {
 
 namespace {
@@ -56,6 +58,32 @@ bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction,
       normal = n;
       return true;
     }
+    case ShapeType::Chain:
+      if constexpr (D == 2) {
+        // Each segment from the air side: the ray's height above the segment's line,
+        // h = (o - a) . n >= 0, falls at -d . n > 0 per unit of t, so t = h / (-d . n);
+        // the hit counts where it lands between the segment's ends.
+        const SegmentChain& chain = *body.shape.chain;
+        const Vec<D> o = body.localPoint(origin);
+        const Vec<D> d = Space<D>::inverseRotate(body.rotation, direction);
+        bool hit = false;
+        for (int k = 0; k < chain.segmentCount(); ++k) {
+          const Vec<D>& a = chain.segmentStart(k);
+          const Vec<D>& n = chain.normals[size_t(k)];
+          const double height = (o - a).dot(n), closing = -d.dot(n);
+          if (height < 0.0 || closing <= 0.0) continue;
+          const double along = height / closing;
+          if (hit && along >= t) continue;
+          const Vec<D> e = chain.segmentEnd(k) - a;
+          const double u = (o + along * d - a).dot(e) / e.squaredNorm();
+          if (u < 0.0 || u > 1.0) continue;
+          hit = true;
+          t = along;
+          normal = body.arm(n);
+        }
+        return hit;
+      }
+      return false;
     case ShapeType::Capsule:
     case ShapeType::Point: return false;
   }

@@ -1,7 +1,7 @@
 #pragma once
-// Ray casts against the shapes contacts know (box, sphere, plane): where a ray from an
-// origin along a unit direction first meets a body, within a maximum distance. The
-// ninja rope's hook is one.
+// Ray casts against the shapes contacts know (box, sphere, plane, chain): where a ray
+// from an origin along a unit direction first meets a body, within a maximum distance.
+// The ninja rope's hook is one.
 //
 //   box     slab test in the box's frame: the ray enters each slab |x_k| <= h_k between
 //           t = (-h_k - o_k) / d_k and (h_k - o_k) / d_k; the hit is the latest entry,

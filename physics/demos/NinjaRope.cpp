@@ -4,7 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/collision/ConvexCorners.h"
 #include "physics/collision/RayCast.h"
+#include "physics/terrain/Terrain.h"
 
 namespace tether {
 
@@ -37,6 +39,7 @@ NinjaRope::NinjaRope(World<2>& world, NinjaRopeSettings settings) : settings_(st
   rope->setCollideConnected(true);  // the pivot body does not collide; the worm still meets girders
   rope_ = static_cast<RopeConstraint<2>*>(&world.addConstraint(std::move(rope)));
   wormBefore_ = world.bodies()[size_t(worm_)].position;
+  setAim(settings_.aim);
 }
 
 void NinjaRope::beforeStep(World<2>& world) {
@@ -57,17 +60,29 @@ void NinjaRope::runTimeline(World<2>& world) {
       case NinjaRopeAction::Kind::Release: release(); break;
       case NinjaRopeAction::Kind::Reel: setReelSpeed(action.value); break;
       case NinjaRopeAction::Kind::Swing: setSwing(action.value); break;
+      case NinjaRopeAction::Kind::Explode: explode(world, action.direction, action.value); break;
     }
   }
 }
 
+void NinjaRope::setAim(const Vec& aim) {
+  if (aim.norm() > 0.0 && aim.allFinite()) aim_ = aim.normalized();
+}
+
+std::optional<Vec> NinjaRope::aimedPoint(const World<2>& world) const {
+  const auto hit = rayCast<2>(world.bodies(), world.bodies()[size_t(worm_)].position, aim_, settings_.maxLength, worm_, true);
+  if (!hit) return std::nullopt;
+  return hit->point;
+}
+
 bool NinjaRope::fire(World<2>& world, const Vec& aim) {
   if (!(aim.norm() > 0.0)) return false;
-  const Vec direction = aim.normalized();
+  setAim(aim);
   const Vec from = world.bodies()[size_t(worm_)].position;
-  const auto hit = rayCast<2>(world.bodies(), from, direction, settings_.maxLength, worm_, true);
+  const auto hit = rayCast<2>(world.bodies(), from, aim_, settings_.maxLength, worm_, true);
   if (!hit) return false;
   pivots_.assign(1, Vec(hit->point + cornerOffset * hit->normal));
+  pivotBodies_.assign(1, hit->body);
   bendSigns_.clear();
   fixedLength_ = 0.0;
   rope_->setAttached(true);
@@ -79,6 +94,7 @@ bool NinjaRope::fire(World<2>& world, const Vec& aim) {
 void NinjaRope::release() {
   rope_->setAttached(false);
   pivots_.clear();
+  pivotBodies_.clear();
   bendSigns_.clear();
   fixedLength_ = 0.0;
   reelSpeed_ = 0.0;
@@ -121,6 +137,7 @@ bool NinjaRope::unwrapOne(const Vec& worm) {
   if (bend * bendSigns_.back() > 0.0) return false;  // still bent the way it wrapped
   const double segment = (corner - previous).norm();
   pivots_.pop_back();
+  pivotBodies_.pop_back();
   bendSigns_.pop_back();
   fixedLength_ -= segment;
   setFreeSegment(pivots_.back(), rope_->maxLength() + segment);
@@ -133,26 +150,26 @@ bool NinjaRope::wrapOne(std::span<const Body<2>> bodies, const Vec& before, cons
   // The corner the rope meets first as it turns about the pivot from `before`: the one
   // at the smallest angle from the old rope direction.
   std::optional<Vec> best;
+  int bestBody = -1;
   double bestAngle = 0.0;
   const Vec from = before - pivot;
-  for (const Body<2>& body : bodies) {
-    if (!body.isStatic() || !body.collides || body.shape.type != ShapeType::Box) continue;
-    for (int v = 0; v < 4; ++v) {
-      const Vec local((v & 1) ? -body.shape.halfExtents.x() : body.shape.halfExtents.x(),
-                      (v & 2) ? -body.shape.halfExtents.y() : body.shape.halfExtents.y());
-      // Just outside the corner, along its diagonal, so the rope line clears the girder.
-      const Vec corner = body.worldPoint(local + cornerOffset * local.normalized());
-      if ((corner - pivot).norm() < 10.0 * cornerOffset) continue;  // the pivot's own corner
-      if (!insideTriangle(corner, pivot, before, after)) continue;
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    const Body<2>& body = bodies[b];
+    if (!body.isStatic() || !body.collides) continue;
+    // Just outside each corner, so the rope line clears the ground on both sides of it.
+    forEachConvexCorner(body, cornerOffset, [&](const Vec& corner) {
+      if ((corner - pivot).norm() < 10.0 * cornerOffset) return;  // the pivot's own corner
+      if (!insideTriangle(corner, pivot, before, after)) return;
       const double angle = std::abs(std::atan2(cross(from, corner - pivot), from.dot(corner - pivot)));
-      if (!best || angle < bestAngle) best = corner, bestAngle = angle;
-    }
+      if (!best || angle < bestAngle) best = corner, bestAngle = angle, bestBody = int(b);
+    });
   }
   if (!best) return false;
   const double segment = (*best - pivot).norm();
   if (segment >= rope_->maxLength()) return false;  // the corner is beyond the rope's reach
   bendSigns_.push_back(cross(*best - pivot, after - *best) >= 0.0 ? 1 : -1);
   pivots_.push_back(*best);
+  pivotBodies_.push_back(bestBody);
   fixedLength_ += segment;
   // The worm crossed the corner's line during the step, so the bent rope is a few
   // millimetres longer than the straight one was (the triangle inequality): the rope
@@ -160,6 +177,53 @@ bool NinjaRope::wrapOne(std::span<const Body<2>> bodies, const Vec& before, cons
   setFreeSegment(*best, std::max(rope_->maxLength() - segment, (after - *best).norm()));
   ++wrapsMade_;
   return true;
+}
+
+int NinjaRope::explode(World<2>& world, const Vec& centre, double radius) {
+  Terrain* terrain = findTerrain(world);
+  if (!terrain) return 0;
+  const int removed = terrain->carve(world, centre, radius);
+  if (removed > 0) letGoOfLostGround(world);
+  return removed;
+}
+
+// The side the rope bends to at wrap pivot k: the sign of the turn from the segment
+// into the pivot to the segment out of it (towards the next pivot, or the worm).
+int NinjaRope::bendSign(size_t k, const Vec& worm) const {
+  const Vec& next = k + 1 < pivots_.size() ? pivots_[k + 1] : worm;
+  return cross(pivots_[k] - pivots_[k - 1], next - pivots_[k]) >= 0.0 ? 1 : -1;
+}
+
+// After a crater: the hook lets go when no ground is left within reach of it on the
+// terrain it hooked; a corner of the terrain the rope wrapped round that has no ground
+// left is dropped from the pivots, and the rope keeps its whole length.
+void NinjaRope::letGoOfLostGround(const World<2>& world) {
+  const Terrain* terrain = findTerrain(world);
+  if (!terrain || !attached()) return;
+  const double reach = groundReachInCells * terrain->bitmap().cellSize;
+  auto lost = [&](size_t k) { return pivotBodies_[k] == terrain->body() && !terrain->groundNear(pivots_[k], reach); };
+  if (lost(0)) {
+    release();
+    ++releasesByExplosion_;
+    return;
+  }
+  const double whole = length();
+  bool dropped = false;
+  for (size_t k = pivots_.size(); k-- > 1;) {
+    if (!lost(k)) continue;
+    pivots_.erase(pivots_.begin() + long(k));
+    pivotBodies_.erase(pivotBodies_.begin() + long(k));
+    dropped = true;
+  }
+  if (!dropped) return;
+  const Vec worm = world.bodies()[size_t(worm_)].position;
+  fixedLength_ = 0.0;
+  bendSigns_.clear();
+  for (size_t k = 1; k < pivots_.size(); ++k) {
+    fixedLength_ += (pivots_[k] - pivots_[k - 1]).norm();
+    bendSigns_.push_back(bendSign(k, worm));
+  }
+  setFreeSegment(pivots_.back(), std::max(whole - fixedLength_, (worm - pivots_.back()).norm()));
 }
 
 NinjaRope* findNinjaRope(const World<2>& world) {

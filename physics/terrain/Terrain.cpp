@@ -1,0 +1,77 @@
+#include "physics/terrain/Terrain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/terrain/MarchingSquares.h"
+#include "physics/terrain/OutlineSimplify.h"
+
+namespace tether {
+
+Terrain::Terrain(World<2>& world, TerrainBitmap bitmap, TerrainSettings settings)
+    : bitmap_(std::move(bitmap)),
+      tolerance_(settings.simplifyTolerance >= 0.0 ? settings.simplifyTolerance : bitmap_.cellSize) {
+  traceOutline();
+  Body<2> ground;
+  ground.name = settings.name;
+  ground.shape = Shape<2>::segmentChain(outline_);
+  ground.position = bitmap_.origin;
+  ground.friction = settings.friction;
+  ground.restitution = settings.restitution;
+  ground.makeStatic();
+  body_ = world.addBody(std::move(ground));
+}
+
+// Marching squares in cell units, simplified there (the tolerance in cells), then
+// scaled to metres in the body's frame (whose origin is the bitmap's corner).
+void Terrain::traceOutline() {
+  std::vector<std::vector<Vec>> loops;
+  for (const auto& traced : traceOutlines(bitmap_)) {
+    std::vector<Vec> loop = simplifyLoop(traced, tolerance_ / bitmap_.cellSize);
+    for (Vec& vertex : loop) vertex *= bitmap_.cellSize;
+    if (!loop.empty()) loops.push_back(std::move(loop));
+  }
+  outline_ = SegmentChain::fromLoops(loops);
+}
+
+int Terrain::carve(World<2>& world, const Vec& centre, double radius) {
+  // Only the cells of the crater's bounding square can be in it.
+  const Eigen::Vector2i low = bitmap_.cellAt(centre - Vec::Constant(radius));
+  const Eigen::Vector2i high = bitmap_.cellAt(centre + Vec::Constant(radius));
+  int removed = 0;
+  for (int j = std::max(low.y(), 0); j <= std::min(high.y(), bitmap_.height - 1); ++j) {
+    for (int i = std::max(low.x(), 0); i <= std::min(high.x(), bitmap_.width - 1); ++i) {
+      if (bitmap_.isSolid(i, j) && (bitmap_.cellCentre(i, j) - centre).norm() <= radius) {
+        bitmap_.setSolid(i, j, false);
+        ++removed;
+      }
+    }
+  }
+  if (removed > 0) {
+    traceOutline();
+    world.bodies()[size_t(body_)].shape = Shape<2>::segmentChain(outline_);
+    ++craters_;
+    lastCrater_ = Crater{centre, radius, world.time()};
+  }
+  return removed;
+}
+
+bool Terrain::groundNear(const Vec& point, double distance) const {
+  const Eigen::Vector2i low = bitmap_.cellAt(point - Vec::Constant(distance));
+  const Eigen::Vector2i high = bitmap_.cellAt(point + Vec::Constant(distance));
+  for (int j = std::max(low.y(), 0); j <= std::min(high.y(), bitmap_.height - 1); ++j) {
+    for (int i = std::max(low.x(), 0); i <= std::min(high.x(), bitmap_.width - 1); ++i) {
+      if (bitmap_.isSolid(i, j) && (bitmap_.cellCentre(i, j) - point).norm() <= distance) return true;
+    }
+  }
+  return false;
+}
+
+Terrain* findTerrain(const World<2>& world) {
+  for (const auto& controller : world.controllers()) {
+    if (auto* terrain = dynamic_cast<Terrain*>(controller.get())) return terrain;
+  }
+  return nullptr;
+}
+
+}  // namespace tether

@@ -3,6 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glfw3 3.3 REQUIRED)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
@@ -36,13 +37,23 @@ add_custom_command(
   DEPENDS ${tether_shader_files} ${CMAKE_SOURCE_DIR}/shaders/EmbedShaders.cmake
   COMMENT "Embedding shaders/")
 
+# Images in memory and as PNG (stb: libstb holds the implementations, so nothing here
+# defines STB_IMAGE_IMPLEMENTATION).
+add_library(tether_image STATIC render/Image.cpp)
+target_include_directories(tether_image PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tether_image PUBLIC PkgConfig::STB PRIVATE tether_warnings)
+
+# The level images scene files name, read and decoded for the scene loader.
+add_library(tether_scene_images STATIC SceneImages.cpp)
+target_include_directories(tether_scene_images PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tether_scene_images PUBLIC tether_scene tether_image PRIVATE tether_warnings)
+
 # The renderer: draws a draw list (render/DrawList.h), off-screen or in a window. It
 # knows nothing of physics.
 add_library(tether_render STATIC
   render/Camera.cpp
   render/FrameTarget.cpp
   render/GlLoader.cpp
-  render/Image.cpp
   render/ImGuiLayer.cpp
   render/Meshes.cpp
   render/OffscreenContext.cpp
@@ -54,7 +65,7 @@ add_library(tether_render STATIC
 )
 target_include_directories(tether_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tether_render
-  PUBLIC Eigen3::Eigen tether_glad tether_imgui_opengl3 PkgConfig::IMGUI
+  PUBLIC Eigen3::Eigen tether_glad tether_imgui_opengl3 PkgConfig::IMGUI tether_image
   PRIVATE PkgConfig::OSMESA tether_warnings)
 
 # Everything of the program but main(), so the tests can drive its parts.
@@ -83,7 +94,8 @@ add_library(tether_sandbox STATIC
 )
 target_compile_definitions(tether_sandbox PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
 target_include_directories(tether_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(tether_sandbox PUBLIC tether_scene tether_render CLI11::CLI11 glfw PRIVATE tether_warnings)
+target_link_libraries(tether_sandbox PUBLIC tether_scene tether_scene_images tether_render CLI11::CLI11 glfw
+  PRIVATE tether_warnings)
 
 add_executable(sandbox main.cpp)
 target_link_libraries(sandbox PRIVATE tether_sandbox tether_warnings)

@@ -9,6 +9,7 @@
 #include "sandbox/CommandError.h"
 #include "sandbox/NumberFormat.h"
 #include "sandbox/SceneCatalog.h"
+#include "sandbox/SceneImages.h"
 
 namespace tether::sandbox {
 
@@ -119,7 +120,7 @@ Scene loadSceneWithOptions(const std::string& sceneArgument, const SimulationOpt
   const std::string path = resolveScenePath(sceneArgument);
   Scene scene = [&] {
     try {
-      return loadScene(readTextFile(path), path);
+      return loadScene(readTextFile(path), path, imagesBesideScene(path));
     } catch (const SceneError& e) {
       throw CommandError(e.what());
     }

@@ -17,6 +17,7 @@
 #include "sandbox/CommandError.h"
 #include "sandbox/RunCommand.h"
 #include "sandbox/SceneCatalog.h"
+#include "sandbox/SceneImages.h"
 #include "sandbox/SnapshotCommand.h"
 #include "sandbox/ViewCommand.h"
 #include "sandbox/bench/BenchCommand.h"
@@ -37,7 +38,7 @@ int listCommand() {
     const std::string path = resolveScenePath(id);
     std::cout << std::left << std::setw(int(idWidth) + 2) << id;
     try {
-      const Scene scene = loadScene(readTextFile(path), path);
+      const Scene scene = loadScene(readTextFile(path), path, imagesBesideScene(path));
       const auto [bodies, constraints] = std::visit(
           [](const auto& world) {
             // The scene's own bodies: not a controller's helpers (the ninja rope's pivot).

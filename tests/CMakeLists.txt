@@ -6,7 +6,7 @@ function(tether_test_suite name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_definitions(${name} PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
-  target_link_libraries(${name} PRIVATE tether_scene GTest::gtest_main tether_warnings)
+  target_link_libraries(${name} PRIVATE tether_scene tether_scene_images GTest::gtest_main tether_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -30,6 +30,7 @@ tether_test_suite(physics_tests
   physics/ContactTest.cpp
   physics/NinjaRopeTest.cpp
   physics/MarchingSquaresTest.cpp
+  physics/TerrainTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.
@@ -37,6 +38,7 @@ tether_test_suite(scene_tests
   scene/SceneLoaderTest.cpp
   scene/SceneErrorTest.cpp
   scene/BuiltinScenesTest.cpp
+  scene/TerrainSceneTest.cpp
 )
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.

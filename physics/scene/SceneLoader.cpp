@@ -18,6 +18,7 @@
 #include "physics/scene/ChainGenerator.h"
 #include "physics/scene/JsonFields.h"
 #include "physics/solvers/SolverFactory.h"
+#include "physics/terrain/Terrain.h"
 
 namespace tether {
 
@@ -78,12 +79,13 @@ class SceneBuilder {
   using S = Space<D>;
   using Vec = typename S::Vec;
 
-  explicit SceneBuilder(JsonFields& root) : root_(root) {}
+  SceneBuilder(JsonFields& root, const ImageResolver& images) : root_(root), images_(images) {}
 
   World<D> build() {
     World<D> world(readSettings());
     GeneratedItems generated;
     readGenerators(generated);
+    if (root_.find("terrain")) addTerrain(world);
 
     const json& bodies = root_.require("bodies", "an array of bodies [...]");
     if (!bodies.is_array()) root_.failValue("bodies", "an array of bodies [...]", bodies);
@@ -465,6 +467,50 @@ class SceneBuilder {
     return drive;
   }
 
+  // The largest level image, in pixels along each side.
+  static constexpr int maxTerrainSide = 4096;
+
+  // "terrain" (2D): a level image whose opaque pixels are solid ground, traced into the
+  // outline of one static body (Terrain.h). The image is read by the caller's resolver.
+  void addTerrain(World<D>& world) {
+    if constexpr (D == 3) {
+      root_.fail("terrain", "the terrain is 2D only (a level image traced into an outline); this scene has dimension 3");
+    } else {
+      JsonFields fields = root_.object("terrain");
+      const auto image = fields.string("image");
+      if (!image) fields.fail("image", "missing; expected the level's PNG file, relative to the scene file");
+      const auto cellSize = fields.positive("cell_size");
+      if (!cellSize) fields.fail("cell_size", "missing; expected the width of a pixel in metres (a positive number)");
+      const Vec origin = fields.vector<2>("origin").value_or(Vec::Zero());
+      TerrainSettings settings;
+      settings.name = fields.string("name").value_or(settings.name);
+      settings.friction = fields.nonNegative("friction").value_or(settings.friction);
+      settings.restitution = fields.inRange("restitution", 0.0, 1.0).value_or(settings.restitution);
+      settings.simplifyTolerance = fields.nonNegative("simplify").value_or(-1.0);
+      fields.rejectUnknownFields();
+      const std::string quoted = "\"" + *image + "\"";
+      if (!images_) fields.fail("image", "expected a PNG image, got " + quoted + ": this program reads no images");
+      TerrainBitmap bitmap;
+      try {
+        bitmap = images_(*image);
+      } catch (const ImageUnavailable& e) {
+        fields.fail("image", "expected a PNG image (opaque pixels are ground), got " + quoted + ": " + e.what());
+      }
+      if (bitmap.width < 1 || bitmap.height < 1 || bitmap.width > maxTerrainSide || bitmap.height > maxTerrainSide) {
+        fields.fail("image", "expected an image of 1 to " + std::to_string(maxTerrainSide) + " pixels a side, got " + quoted +
+                                 " of " + std::to_string(bitmap.width) + " x " + std::to_string(bitmap.height));
+      }
+      const long solid = bitmap.solidCount();
+      if (solid == 0) fields.fail("image", "expected opaque pixels for the ground, got " + quoted + " with none");
+      if (solid == long(bitmap.width) * long(bitmap.height)) {
+        fields.fail("image", "expected transparent pixels for the air, got " + quoted + " with every pixel opaque");
+      }
+      bitmap.cellSize = *cellSize;
+      bitmap.origin = origin;
+      world.addController(std::make_unique<Terrain>(world, std::move(bitmap), settings));
+    }
+  }
+
   // "ninja_rope": the worm, the rope's limits, and a timeline of actions (NinjaRope.h).
   void addNinjaRope(World<D>& world) {
     if constexpr (D == 3) {
@@ -482,11 +528,19 @@ class SceneBuilder {
       settings.minLength = rope.positive("min_length").value_or(std::min(settings.minLength, settings.maxLength));
       if (settings.minLength > settings.maxLength) rope.fail("min_length", "must be at most max_length");
       settings.swingForce = rope.nonNegative("swing_force").value_or(0.0);
+      if (const auto aim = rope.vector<2>("aim")) {
+        if (!(aim->norm() > 0.0)) rope.failValue("aim", "a direction [x, y], not [0, 0]", *rope.find("aim"));
+        settings.aim = *aim;
+      }
+      settings.explosionRadius = rope.positive("explosion_radius").value_or(settings.explosionRadius);
       if (const json* actions = rope.find("actions")) {
         if (!actions->is_array()) rope.failValue("actions", "an array of actions [...]", *actions);
         for (size_t i = 0; i < actions->size(); ++i) {
           JsonFields a((*actions)[i], file(), rope.fieldPath("actions") + "[" + std::to_string(i) + "]");
           settings.actions.push_back(readRopeAction(a));
+          if (settings.actions.back().kind == NinjaRopeAction::Kind::Explode && !findTerrain(world)) {
+            a.fail("do", "\"explode\" carves a crater in the terrain; expected a \"terrain\" in this scene");
+          }
         }
         // In time order; actions at the same time keep the file's order.
         std::stable_sort(settings.actions.begin(), settings.actions.end(),
@@ -521,9 +575,17 @@ class SceneBuilder {
       const auto direction = a.inRange("direction", -1.0, 1.0);
       if (!direction) a.fail("direction", "missing; expected -1 (left) to 1 (right), 0 stops");
       action.value = *direction;
+    } else if (what == "explode") {
+      action.kind = NinjaRopeAction::Kind::Explode;
+      const auto at = a.vector<2>("at");
+      if (!at) a.fail("at", "missing; expected the crater's centre [x, y]");
+      const auto radius = a.positive("radius");
+      if (!radius) a.fail("radius", "missing; expected the crater's radius in metres (a positive number)");
+      action.direction = *at;
+      action.value = *radius;
     } else {
       const json* given = a.find("do");
-      a.failValue("do", "one of \"fire\", \"release\", \"reel\", \"swing\"", given ? *given : json());
+      a.failValue("do", "one of \"fire\", \"release\", \"reel\", \"swing\", \"explode\"", given ? *given : json());
     }
     a.rejectUnknownFields();
     return action;
@@ -533,6 +595,7 @@ class SceneBuilder {
   static Eigen::Quaterniond inverse(const Eigen::Quaterniond& q) { return q.conjugate(); }
 
   JsonFields& root_;
+  const ImageResolver& images_;
   std::unordered_set<std::string> constraintNames_;
 };
 
@@ -616,7 +679,7 @@ CameraHint readCamera(JsonFields& root, int dimension) {
 
 }  // namespace
 
-Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
+Scene loadScene(std::string_view jsonText, const std::string& fileLabel, const ImageResolver& images) {
   json document;
   DuplicateKeyWatch duplicates;
   try {
@@ -653,10 +716,10 @@ Scene loadScene(std::string_view jsonText, const std::string& fileLabel) {
     return Scene{info, std::move(world)};
   };
   if (info.dimension == 2) {
-    SceneBuilder<2> builder(root);
+    SceneBuilder<2> builder(root, images);
     return finish(builder.build());
   }
-  SceneBuilder<3> builder(root);
+  SceneBuilder<3> builder(root, images);
   return finish(builder.build());
 }
 

@@ -72,6 +72,15 @@ const BadScene badScenes[] = {
     {"bodies_not_array.json", "bodies"},
     {"generator_bad_template.json", "generators[0].body.mass"},
     {"generator_zero_count.json", "generators[0].count"},
+    {"terrain_missing_image.json", "terrain.image"},
+    {"terrain_not_a_png.json", "terrain.image"},
+    {"terrain_every_pixel_opaque.json", "terrain.image"},
+    {"terrain_without_cell_size.json", "terrain.cell_size"},
+    {"terrain_negative_cell_size.json", "terrain.cell_size"},
+    {"terrain_misspelled_field.json", "terrain.orign"},
+    {"terrain_in_3d.json", "terrain"},
+    {"ninja_explode_without_terrain.json", "ninja_rope.actions[0].do"},
+    {"ninja_explode_without_radius.json", "ninja_rope.actions[0].radius"},
 };
 
 TEST_F(Cli, EveryMalformedSceneGetsOneMessageAndNoOutput) {
@@ -92,6 +101,26 @@ TEST_F(Cli, EveryMalformedSceneGetsOneMessageAndNoOutput) {
   int files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(BAD_SCENE_DIR)) ++files;
   EXPECT_EQ(checked, files);
+}
+
+// A level image that cannot be used: the message names the scene file, the field, the
+// image as the scene gives it and what is wrong with it; nothing is written.
+TEST_F(Cli, TerrainImageProblemsNameTheImage) {
+  const struct {
+    const char* scene;
+    const char* mentions;
+  } cases[] = {
+      {"terrain_missing_image.json", "\"no_such_level.png\": cannot read"},
+      {"terrain_not_a_png.json", "is not a PNG image"},
+      {"terrain_every_pixel_opaque.json", "expected transparent pixels for the air"},
+  };
+  for (const auto& c : cases) {
+    const std::string scene = std::string(BAD_SCENE_DIR) + "/" + c.scene;
+    const Result r = run("snapshot " + scene + " --out " + (dir_ / "frame.png").string());
+    expectOneLineError(r, 1, c.mentions);
+    EXPECT_NE(r.err.find(scene + ": terrain.image: expected"), std::string::npos) << r.err;
+    EXPECT_TRUE(filesInDir().empty()) << c.scene;
+  }
 }
 
 // The run subcommand goes first in these argument lists.

@@ -15,7 +15,7 @@ TEST(BuiltinScenes, EveryBuiltinSceneLoadsAndRunsFinite) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(TETHER_ASSET_DIR) + "/scenes")) {
     if (entry.path().extension() != ".json") continue;
     const std::string path = entry.path().string();
-    Scene scene = loadScene(testing::readFile(path), path);
+    Scene scene = testing::loadSceneFile(path);
     std::visit(
         [&](auto& world) {
           for (int i = 0; i < 120; ++i) world.step();

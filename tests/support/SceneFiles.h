@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "physics/scene/SceneLoader.h"
+#include "sandbox/SceneImages.h"
 
 namespace tether::testing {
 
@@ -25,10 +26,12 @@ inline std::string readFile(const std::string& path) {
   return text.str();
 }
 
-inline Scene loadBuiltinScene(const std::string& id) {
-  const std::string path = builtinScenePath(id);
-  return loadScene(readFile(path), path);
+// A scene file, with the images it names read from beside it.
+inline Scene loadSceneFile(const std::string& path) {
+  return loadScene(readFile(path), path, sandbox::imagesBesideScene(path));
 }
+
+inline Scene loadBuiltinScene(const std::string& id) { return loadSceneFile(builtinScenePath(id)); }
 
 // Every scene in assets/scenes, by id, sorted.
 inline std::vector<std::string> builtinSceneIds() {

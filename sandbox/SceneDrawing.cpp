@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "physics/collision/SegmentChain.h"
 #include "physics/constraints/RopeConstraint.h"
 #include "physics/demos/NinjaRope.h"
+#include "physics/terrain/Terrain.h"
 #include "physics/world/Measures.h"
 #include "sandbox/render/ColourMap.h"
 #include "sandbox/render/DisplayNumber.h"
@@ -30,6 +32,18 @@ const Colour highlightColour{0.93f, 0.10f, 0.75f};
 const Colour forceColour{0.85f, 0.08f, 0.10f};
 const Colour springColour{0.25f, 0.45f, 0.75f};
 const Colour contactColour{0.10f, 0.62f, 0.30f};
+// The Worms look: earth, grass on what faces up, a pink worm, a braided rope.
+const Colour earthColour{0.70f, 0.50f, 0.32f};
+const Colour grassColour{0.36f, 0.70f, 0.24f};
+const Colour rockEdgeColour{0.45f, 0.31f, 0.19f};
+const Colour wormColour{0.96f, 0.63f, 0.67f};
+const Colour eyeColour{1.0f, 1.0f, 1.0f};
+const Colour pupilColour{0.05f, 0.05f, 0.07f};
+const Colour ropeDarkColour{0.45f, 0.33f, 0.18f};
+const Colour hookColour{0.25f, 0.27f, 0.30f};
+const Colour aimColour{0.85f, 0.08f, 0.10f};
+const Colour blastColour{0.98f, 0.55f, 0.12f};
+const Colour blastCoreColour{1.0f, 0.90f, 0.35f};
 
 Vec3 toVec3(const Eigen::Vector2d& v) { return Vec3(float(v.x()), float(v.y()), 0.0f); }
 Vec3 toVec3(const Eigen::Vector3d& v) { return v.cast<float>(); }
@@ -48,10 +62,31 @@ float bodyRadius(const Body<D>& body) {
     case ShapeType::Sphere: return float(body.shape.radius);
     case ShapeType::Capsule: return float(body.shape.radius + body.shape.halfLength);
     case ShapeType::Point:
-    case ShapeType::Plane:  // unbounded: it does not frame the scene
-    case ShapeType::Chain: return 0.0f;
+    case ShapeType::Plane:   // unbounded: it does not frame the scene
+    case ShapeType::Chain:   // flat ground: framed by its outline's box (bodyBounds)
+      return 0.0f;
   }
   return 0.0f;
+}
+
+// What a body covers, for the frame: its radius about its centre, or a chain's box.
+template <int D>
+Eigen::AlignedBox3f bodyBounds(const Body<D>& body, float atLeast) {
+  Eigen::AlignedBox3f box;
+  if constexpr (D == 2) {
+    if (body.shape.type == ShapeType::Chain) {
+      const SegmentChain& chain = *body.shape.chain;
+      for (const auto& corner : {chain.low, chain.high, Eigen::Vector2d(chain.low.x(), chain.high.y()),
+                                 Eigen::Vector2d(chain.high.x(), chain.low.y())}) {
+        box.extend(toVec3(body.worldPoint(corner)));
+      }
+      return box;
+    }
+  }
+  const float r = std::max(bodyRadius(body), atLeast);
+  box.extend(toVec3(body.position) - Vec3::Constant(r));
+  box.extend(toVec3(body.position) + Vec3::Constant(r));
+  return box;
 }
 
 // The sizes everything else is drawn at, from the bodies: a rod's radius is a small
@@ -60,6 +95,8 @@ struct Scale {
   float rod = 0.05f;
   float point = 0.1f;
   float frontZ = 0.0f;  // 2D: constraints are drawn in front of every body
+  float groundFront = 0.0f;  // 2D: the front face of a terrain's ground
+  float outline = 0.0f;      // radius of a chain's outline
 };
 
 template <int D>
@@ -68,9 +105,7 @@ Scale sceneScale(const World<D>& world) {
   float smallest = std::numeric_limits<float>::infinity(), deepest = 0.0f;
   for (const Body<D>& body : world.bodies()) {
     const float r = bodyRadius(body);
-    const Vec3 p = toVec3(body.position);
-    box.extend(p - Vec3::Constant(r));
-    box.extend(p + Vec3::Constant(r));
+    box.extend(bodyBounds(body, 0.0f));
     if (r > 0.0f) smallest = std::min(smallest, r);
     deepest = std::max(deepest, r);
   }
@@ -80,6 +115,14 @@ Scale sceneScale(const World<D>& world) {
   if (std::isfinite(smallest)) scale.rod = std::min(scale.rod, 0.25f * smallest);
   scale.point = std::max(2.5f * scale.rod, 0.008f * diagonal);
   scale.frontZ = deepest + 3.0f * scale.rod;
+  scale.outline = 0.7f * scale.rod;
+  if constexpr (D == 2) {
+    if (const Terrain* terrain = findTerrain(world)) {
+      // The grass a cell and a half thick, whatever the rods are.
+      scale.outline = 0.75f * float(terrain->bitmap().cellSize);
+      scale.groundFront = 0.5f * std::max(float(terrain->bitmap().cellSize), scale.rod);
+    }
+  }
   return scale;
 }
 
@@ -123,17 +166,51 @@ void addBody(render::DrawList& list, const Body<D>& body, const Scale& scale) {
       list.boxes.push_back({centre - thickness * normal, along, half, colour});
       return;
     }
-    case ShapeType::Chain: return;  // not drawn yet
+    case ShapeType::Chain:
+      // The outline itself: a terrain's ground is filled in by addTerrain.
+      if constexpr (D == 2) {
+        const SegmentChain& chain = *body.shape.chain;
+        for (int k = 0; k < chain.segmentCount(); ++k) {
+          const bool facesUp = body.arm(chain.normals[size_t(k)]).y() > 0.35;
+          list.tubes.push_back({toVec3(body.worldPoint(chain.segmentStart(k))) + Vec3(0, 0, scale.groundFront),
+                                toVec3(body.worldPoint(chain.segmentEnd(k))) + Vec3(0, 0, scale.groundFront),
+                                scale.outline, facesUp ? grassColour : rockEdgeColour, true});
+        }
+      }
+      break;
   }
-  const float r = std::max(bodyRadius(body), scale.point);
-  list.bounds.extend(centre - Vec3::Constant(r));
-  list.bounds.extend(centre + Vec3::Constant(r));
+  list.bounds.extend(bodyBounds(body, scale.point));
+}
+
+// A terrain's solid cells, filled in: each row's runs of solid cells as one slab, its
+// shade varying a little with height like strata (a run is one colour, so rows stay
+// whole boxes).
+void addTerrain(render::DrawList& list, const Terrain& terrain, const Scale& scale) {
+  const TerrainBitmap& bitmap = terrain.bitmap();
+  const float cell = float(bitmap.cellSize);
+  for (int j = 0; j < bitmap.height; ++j) {
+    const float shade = 0.9f + 0.1f * std::sin(0.45f * float(j)) * std::sin(0.13f * float(j) + 1.0f);
+    const Colour colour{earthColour.r * shade, earthColour.g * shade, earthColour.b * shade};
+    for (int i = 0; i < bitmap.width;) {
+      if (!bitmap.isSolid(i, j)) {
+        ++i;
+        continue;
+      }
+      int end = i;
+      while (end < bitmap.width && bitmap.isSolid(end, j)) ++end;
+      const Eigen::Vector2d low = bitmap.origin + bitmap.cellSize * Eigen::Vector2d(i, j);
+      const Eigen::Vector2d high = bitmap.origin + bitmap.cellSize * Eigen::Vector2d(end, j + 1);
+      list.boxes.push_back({toVec3(Eigen::Vector2d(0.5 * (low + high))), Mat3::Identity(),
+                            Vec3(0.5f * cell * float(end - i), 0.5f * cell, scale.groundFront), colour});
+      i = end;
+    }
+  }
 }
 
 // A slack rope hangs as a parabola whose arc length is the rope's length: for a chord d
-// and spare length L - d, the sag s satisfies L ~ d + 8 s^2 / (3 d).
-void addSaggingRope(render::DrawList& list, const Vec3& a, const Vec3& b, float maxLength, const Vec3& down,
-                    float radius, const Colour& colour) {
+// and spare length L - d, the sag s satisfies L ~ d + 8 s^2 / (3 d). Its points from a
+// to b, appended to points (a itself is not).
+void appendSaggingRope(std::vector<Vec3>& points, const Vec3& a, const Vec3& b, float maxLength, const Vec3& down) {
   const Vec3 chord = b - a;
   const float d = chord.norm();
   Vec3 sagDirection = down - (d > 0 ? chord.dot(down) / (d * d) : 0.0f) * chord;
@@ -141,12 +218,38 @@ void addSaggingRope(render::DrawList& list, const Vec3& a, const Vec3& b, float 
   sagDirection.normalize();
   const float sag = std::min(std::sqrt(std::max(0.0f, 3.0f * d * (maxLength - d) / 8.0f)), 0.5f * maxLength);
   constexpr int segments = 16;
-  Vec3 previous = a;
   for (int i = 1; i <= segments; ++i) {
     const float t = float(i) / float(segments);
-    const Vec3 point = a + t * chord + 4.0f * sag * t * (1.0f - t) * sagDirection;
-    list.tubes.push_back({previous, point, radius, colour, true});
-    previous = point;
+    points.push_back(a + t * chord + 4.0f * sag * t * (1.0f - t) * sagDirection);
+  }
+}
+
+void addSaggingRope(render::DrawList& list, const Vec3& a, const Vec3& b, float maxLength, const Vec3& down,
+                    float radius, const Colour& colour) {
+  std::vector<Vec3> points = {a};
+  appendSaggingRope(points, a, b, maxLength, down);
+  for (size_t i = 1; i < points.size(); ++i) list.tubes.push_back({points[i - 1], points[i], radius, colour, true});
+}
+
+// A braided rope along a polyline: lengths of three radii alternating light and dark
+// (counted along the whole rope, so the braid runs on across its bends).
+void addBraidedRope(render::DrawList& list, const std::vector<Vec3>& points, float radius, const Colour& light,
+                    const Colour& dark) {
+  const float stripe = 3.0f * radius;
+  float travelled = 0.0f;
+  for (size_t i = 1; i < points.size(); ++i) {
+    const Vec3 a = points[i - 1], b = points[i];
+    const float length = (b - a).norm();
+    float from = 0.0f;
+    while (from < length) {
+      // The stripe this piece is in (a hair past its start, so a boundary is not met twice).
+      const float stripeIndex = std::floor((travelled + from) / stripe + 1e-3f);
+      const float to = std::min(length, std::max((stripeIndex + 1.0f) * stripe - travelled, from + 0.1f * stripe));
+      const bool isDark = int(stripeIndex) % 2 == 1;
+      list.tubes.push_back({a + (from / length) * (b - a), a + (to / length) * (b - a), radius, isDark ? dark : light, true});
+      from = to;
+    }
+    travelled += length;
   }
 }
 
@@ -205,22 +308,93 @@ void addConstraint(render::DrawList& list, const World<D>& world, const Constrai
   list.bounds.extend(pb);
 }
 
-// The segments of a wrapped ninja rope between its pivots (the free segment, last pivot
-// to the worm, is the rope constraint and is drawn with the others), and its pivots.
-void addNinjaRope(render::DrawList& list, const World<2>& world, const Scale& scale) {
-  const NinjaRope* rope = findNinjaRope(world);
-  if (!rope || !rope->attached()) return;
-  const auto& pivots = rope->pivots();
-  for (size_t k = 0; k < pivots.size(); ++k) {
-    Vec3 p = toVec3(pivots[k]);
-    p.z() = scale.frontZ;
-    list.spheres.push_back({p, 1.4f * 0.6f * scale.rod * (k == 0 ? 2.0f : 1.0f), anchorColour});
-    if (k + 1 < pivots.size()) {
-      Vec3 q = toVec3(pivots[k + 1]);
-      q.z() = scale.frontZ;
-      list.tubes.push_back({p, q, 0.6f * scale.rod, ropeColour, true});
-    }
+// The blast of a crater just carved: a ball of fire the crater's size that shrinks away
+// over a third of a second.
+void addBlast(render::DrawList& list, const Terrain& terrain, double now, const Scale& scale) {
+  constexpr double blastSeconds = 0.35;
+  const auto& crater = terrain.lastCrater();
+  if (!crater || now < crater->time || now > crater->time + blastSeconds) return;
+  const float left = float(1.0 - (now - crater->time) / blastSeconds);
+  const Vec3 centre = toVec3(crater->centre) + Vec3(0, 0, scale.frontZ);
+  const float radius = float(crater->radius);
+  const float outer = radius * (0.4f + 0.6f * left);
+  list.spheres.push_back({centre, outer, blastColour});
+  list.spheres.push_back({centre + Vec3(0, 0, outer), 0.6f * outer * left, blastCoreColour});  // in front of it
+}
+
+// The ninja rope as a rope: braided, from the hook over every corner it is wrapped round
+// to the worm, sagging when slack; a grapple at the hook with its claws in the ground.
+// Coloured by a value, the braid's dark strands take the rope constraint's colour.
+void addNinjaRope(render::DrawList& list, const World<2>& world, const NinjaRope& rope, const Scale& scale,
+                  const Colour& darkStrands) {
+  if (!rope.attached()) return;
+  const float radius = 0.6f * scale.rod;
+  auto front = [&](const Eigen::Vector2d& p) { return Vec3(float(p.x()), float(p.y()), scale.frontZ); };
+  const auto& pivots = rope.pivots();
+  std::vector<Vec3> points;
+  for (const auto& pivot : pivots) points.push_back(front(pivot));
+  const Vec3 last = points.back(), worm = front(world.bodies()[size_t(rope.worm())].position);
+  if (float(rope.freeLength()) - (worm - last).norm() > 0.5f * radius) {
+    Vec3 down = toVec3(world.settings().gravity);
+    down = down.norm() > 0 ? Vec3(down.normalized()) : Vec3(-Vec3::UnitY());
+    appendSaggingRope(points, last, worm, float(rope.freeLength()), down);
+  } else {
+    points.push_back(worm);
   }
+  addBraidedRope(list, points, radius, ropeColour, darkStrands);
+  for (size_t k = 1; k < pivots.size(); ++k) list.spheres.push_back({points[k], 1.3f * radius, ropeDarkColour});
+  // The grapple: a ball and three claws spread about the way back along the rope.
+  const Vec3 hook = points[0];
+  Vec3 back = hook - points[1];
+  back = back.norm() > 0.0f ? Vec3(back.normalized()) : Vec3(Vec3::UnitY());
+  list.spheres.push_back({hook, 2.2f * radius, hookColour});
+  for (const float degrees : {-50.0f, 0.0f, 50.0f}) {
+    const Vec3 claw = Eigen::AngleAxisf(degrees * 3.14159265f / 180.0f, Vec3::UnitZ()) * back;
+    list.tubes.push_back({hook, hook + 5.0f * radius * claw, 0.7f * radius, hookColour, true});
+  }
+  for (const Vec3& p : points) list.bounds.extend(p);
+}
+
+// The worm as a worm: a pink body on the ground with a tail behind it and a head above,
+// two eyes looking along its aim, facing the way it aims (left or right). It is drawn
+// upright whatever the turning of the circle it is to the physics.
+void addWorm(render::DrawList& list, const Body<2>& body, const Eigen::Vector2d& aim) {
+  const float r = float(body.shape.type == ShapeType::Sphere ? body.shape.radius : 0.3);
+  const float facing = aim.x() < 0.0 ? -1.0f : 1.0f;
+  const Vec3 centre = toVec3(body.position);
+  const Vec3 look(float(aim.x()), float(aim.y()), 0.0f);
+  const Vec3 tail = centre + r * Vec3(-facing * 0.95f, -0.45f, -0.2f);
+  const Vec3 head = centre + r * Vec3(facing * 0.25f, 0.85f, 0.1f);
+  list.spheres.push_back({centre + r * Vec3(-facing * 1.45f, -0.7f, -0.3f), 0.32f * r, wormColour});
+  list.spheres.push_back({tail, 0.58f * r, wormColour});
+  list.spheres.push_back({centre, r, wormColour});
+  list.spheres.push_back({head, 0.8f * r, wormColour});
+  for (const float side : {0.05f, 0.5f}) {
+    const Vec3 eye = head + r * Vec3(facing * side, 0.28f, 0.62f);
+    list.spheres.push_back({eye, 0.27f * r, eyeColour});
+    list.spheres.push_back({eye + r * (0.14f * look + Vec3(0, 0, 0.2f)), 0.12f * r, pupilColour});
+  }
+  list.bounds.extend(centre - Vec3::Constant(1.6f * r));
+  list.bounds.extend(centre + Vec3::Constant(1.9f * r));
+}
+
+// The aim while the rope is not hooked, as in Worms: a dashed red line from the worm and
+// a cross-hair at its end.
+void addAim(render::DrawList& list, const Body<2>& body, const Eigen::Vector2d& aim, const Scale& scale) {
+  const float r = float(body.shape.type == ShapeType::Sphere ? body.shape.radius : 0.3);
+  const Vec3 from = toVec3(body.position) + Vec3(0, 0, scale.frontZ);
+  const Vec3 direction(float(aim.x()), float(aim.y()), 0.0f);
+  const float width = 0.1f * r;
+  for (float along = 1.4f * r; along < 5.6f * r; along += 0.7f * r) {
+    list.frontTubes.push_back({from + along * direction, from + (along + 0.4f * r) * direction, width, aimColour, true});
+  }
+  const Vec3 cross = from + 6.4f * r * direction;
+  for (const Vec3& arm : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)}) {
+    list.frontTubes.push_back({cross + 0.25f * r * arm, cross + 0.75f * r * arm, width, aimColour, true});
+  }
+  list.frontSpheres.push_back({cross, 1.3f * width, aimColour});
+  list.bounds.extend(cross - Vec3::Constant(r));
+  list.bounds.extend(cross + Vec3::Constant(r));
 }
 
 // Contacts of the step: a dot at each point and a short line along its normal, so a
@@ -300,10 +474,26 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   render::DrawList list;
   list.dimension = D;
   const Scale scale = sceneScale(world);
-  for (const Body<D>& body : world.bodies()) {
-    if (!body.helper) addBody(list, body, scale);
+  const NinjaRope* ninjaRope = nullptr;
+  if constexpr (D == 2) {
+    ninjaRope = findNinjaRope(world);
+    if (const Terrain* terrain = findTerrain(world)) {
+      addTerrain(list, *terrain, scale);
+      addBlast(list, *terrain, world.time(), scale);
+    }
   }
-  if constexpr (D == 2) addNinjaRope(list, world, scale);
+  for (size_t b = 0; b < world.bodies().size(); ++b) {
+    const Body<D>& body = world.bodies()[b];
+    if (body.helper) continue;
+    if constexpr (D == 2) {
+      if (ninjaRope && int(b) == ninjaRope->worm()) {
+        addWorm(list, body, ninjaRope->aim());
+        if (!ninjaRope->attached()) addAim(list, body, ninjaRope->aim(), scale);
+        continue;
+      }
+    }
+    addBody(list, body, scale);
+  }
   addContacts(list, world, scale);
 
   const auto& constraints = world.constraints();
@@ -326,6 +516,13 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   for (size_t i = 0; i < constraints.size(); ++i) {
     const float t = largest > 0.0 ? float(values[i] / largest) : 0.0f;
     const bool highlighted = int(i) == options.highlightConstraint;
+    if constexpr (D == 2) {
+      // The ninja rope is drawn as a rope (and when selected, its row on top as any other).
+      if (ninjaRope && constraints[i].get() == &ninjaRope->rope()) {
+        addNinjaRope(list, world, *ninjaRope, scale, options.colourBy != ColourBy::Type ? render::colourMap(t) : ropeDarkColour);
+        if (!highlighted) continue;
+      }
+    }
     Scale drawScale = scale;
     if (highlighted) drawScale.rod *= 1.8f;
     if (highlighted) {

@@ -10,6 +10,7 @@
 
 #include "physics/demos/NinjaRope.h"
 #include "physics/solvers/SolverFactory.h"
+#include "physics/terrain/Terrain.h"
 #include "physics/world/Measures.h"
 #include "sandbox/CommandError.h"
 #include "sandbox/FrameView.h"
@@ -84,7 +85,6 @@ class ViewSession {
 
       render::DrawList list =
           std::visit([&](auto& world) { return buildDrawList(world, controls_.draw); }, scene_->world);
-      addAim(list);
       target_->bindForScene();
       renderer_.draw(list, view_.grid, view_.camera, width, height);
       // Text and panels go on the frame target as off-screen, then the finished frame is
@@ -130,13 +130,20 @@ class ViewSession {
     }
   }
 
-  // The ninja rope by keyboard, as in Worms: A / D swing (or roll along the ground),
-  // W / Q reel in and out, the arrows raise and lower the aim, F fires or lets go. The
-  // same calls as the scene file's timeline.
+  // The ninja rope by keyboard, as in Worms: A / D swing (or roll along the ground) and
+  // turn the worm that way, W / Q reel in and out, the arrows raise and lower the aim, F
+  // fires or lets go, E blows a crater where the aim meets the ground. The same calls as
+  // the scene file's timeline; the aim is the rope's (the draw list shows it).
   void steerRope(World<2>& world, NinjaRope& rope, const window::WindowInput& input) {
     constexpr float reelSpeed = 4.0f;  // m/s
-    if (input.swing != 0.0f) facing_ = input.swing;
-    aimDegrees_ = std::clamp(aimDegrees_ + 1.5f * input.aim, 0.0f, 90.0f);
+    if (input.swing != 0.0f || input.aim != 0.0f) {
+      const Eigen::Vector2d aim = rope.aim();
+      const double facing = input.swing != 0.0f ? (input.swing > 0.0f ? 1.0 : -1.0) : (aim.x() < 0.0 ? -1.0 : 1.0);
+      const double degrees = std::clamp(std::atan2(aim.y(), std::abs(aim.x())) * 180.0 / 3.14159265358979 + 1.5 * input.aim,
+                                        -90.0, 90.0);
+      const double a = degrees * 3.14159265358979 / 180.0;
+      rope.setAim(Eigen::Vector2d(facing * std::max(std::cos(a), 1e-9), std::sin(a)));
+    }
     // Only a change of key: between presses the scene's timeline keeps control.
     if (input.swing != lastSwing_) rope.setSwing(input.swing);
     if (input.reel != lastReel_) rope.setReelSpeed(reelSpeed * input.reel);
@@ -144,25 +151,16 @@ class ViewSession {
     lastReel_ = input.reel;
     if (input.fire) {
       if (rope.attached()) rope.release();
-      else if (!rope.fire(world, aimDirection())) message_ = "the rope found nothing to hook within reach";
+      else if (!rope.fire(world, rope.aim())) message_ = "the rope found nothing to hook within reach";
       else message_.clear();
     }
-  }
-
-  Eigen::Vector2d aimDirection() const {
-    const double a = double(aimDegrees_) * 3.14159265358979 / 180.0;
-    return Eigen::Vector2d(facing_ * std::cos(a), std::sin(a));
-  }
-
-  // The aim, drawn from the worm as a short line while the rope is not hooked.
-  void addAim(render::DrawList& list) {
-    auto* world = std::get_if<World<2>>(&scene_->world);
-    NinjaRope* rope = world ? findNinjaRope(*world) : nullptr;
-    if (!rope || rope->attached()) return;
-    const Body<2>& worm = world->bodies()[size_t(rope->worm())];
-    const Eigen::Vector2d from = worm.position, to = from + 1.5 * aimDirection();
-    list.frontTubes.push_back({render::Vec3(float(from.x()), float(from.y()), 0.0f),
-                               render::Vec3(float(to.x()), float(to.y()), 0.0f), 0.03f, render::Colour{0.85f, 0.08f, 0.10f}, false});
+    if (input.explode) {
+      const auto target = rope.aimedPoint(world);
+      if (!findTerrain(world)) message_ = "this scene has no terrain to blow a crater in";
+      else if (!target) message_ = "the aim meets no ground within reach";
+      else if (rope.explode(world, *target, rope.settings().explosionRadius) == 0) message_ = "the crater removed no ground";
+      else message_.clear();
+    }
   }
 
   // What the panel asked for.
@@ -263,6 +261,7 @@ class ViewSession {
     s.message = message_;
     if (auto* world = std::get_if<World<2>>(&scene_->world); world && findNinjaRope(*world)) {
       s.keys = "Ninja rope: A / D swing, W / Q reel in / out, up / down arrows aim, F fire or let go";
+      if (findTerrain(*world)) s.keys += ", E blow a crater where it aims";
     }
     std::visit(
         [&](const auto& world) {
@@ -296,8 +295,6 @@ class ViewSession {
   bool needsFraming_ = true;
   double pendingSteps_ = 0.0;
   std::string message_;
-  float aimDegrees_ = 60.0f;  // the ninja rope's aim above the horizontal
-  float facing_ = 1.0f;       // +1 right, -1 left: the way the worm last swung
   float lastSwing_ = 0.0f, lastReel_ = 0.0f;
   render::SceneRenderer renderer_;
   std::unique_ptr<render::FrameTarget> target_;

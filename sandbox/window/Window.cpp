@@ -107,6 +107,7 @@ WindowInput Window::beginFrame() {
     input.reel = held(GLFW_KEY_Q) - held(GLFW_KEY_W);
     input.aim = held(GLFW_KEY_UP) - held(GLFW_KEY_DOWN);
     input.fire = ImGui::IsKeyPressed(GLFW_KEY_F, false);
+    input.explode = ImGui::IsKeyPressed(GLFW_KEY_E, false);
   }
   return input;
 }

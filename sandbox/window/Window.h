@@ -25,6 +25,7 @@ struct WindowInput {
   float reel = 0.0f;                 // W in (-1), Q out (+1)
   float aim = 0.0f;                  // up arrow raises the aim, down arrow lowers it
   bool fire = false;                 // F: fire, or let go when hooked
+  bool explode = false;              // E: blow a crater where the aim meets the ground
 };
 
 class Window {

@@ -101,8 +101,9 @@ TEST(GoldenImage, SolverPanel) {
 }
 
 // The demos as the README shows them: the ninja rope mid-swing, wrapped round the
-// girder's corner (step 147, t = 2.45 s, replayed from its timeline), and the loaded
-// bridge with its crate resting in the planks' V (step 180, t = 3 s).
+// girder's corner (step 147, t = 2.45 s, replayed from its timeline; the worm drawn as a
+// worm, the rope braided), and the loaded bridge with its crate resting in the planks' V
+// (step 180, t = 3 s).
 Snapshot demoFrame(const std::string& scene, long step) {
   SnapshotOptions options;
   options.scene = scene;
@@ -115,6 +116,12 @@ Snapshot demoFrame(const std::string& scene, long step) {
 TEST(GoldenImage, NinjaRopeMidSwing) { expectMatchesGolden(demoFrame("ninja_rope", 147), "ninja_rope_mid_swing"); }
 
 TEST(GoldenImage, LoadedBridge) { expectMatchesGolden(demoFrame("crate_bridge", 180), "loaded_bridge"); }
+
+// The ninja rope on terrain mid-swing: the level traced from its PNG, the rope wrapped
+// round the floating rock's corner (step 165, t = 2.75 s, replayed from its timeline).
+TEST(GoldenImage, TerrainNinjaRopeMidSwing) {
+  expectMatchesGolden(demoFrame("ninja_rope_terrain", 165), "ninja_rope_terrain_mid_swing");
+}
 
 // The golden comparison is not blind: a changed scene fails it.
 TEST(GoldenImage, ADifferentMomentDoesNotMatch) {
@@ -140,7 +147,8 @@ TEST(BlankFrame, OneColourAndNearlyOneColourFramesAreEmpty) {
 }
 
 TEST(BlankFrame, EveryBuiltInSceneDrawsSomething) {
-  for (const char* scene : {"seed_rope_bridge", "pendulum", "ninja_rope_swing", "hanging_chain", "ball_and_chain"}) {
+  for (const char* scene :
+       {"seed_rope_bridge", "pendulum", "ninja_rope_swing", "hanging_chain", "ball_and_chain", "ninja_rope_terrain"}) {
     SnapshotOptions options;
     options.scene = scene;
     options.frame.size = "160x90";

@@ -198,8 +198,8 @@ void addTerrain(render::DrawList& list, const Terrain& terrain, const Scale& sca
       }
       int end = i;
       while (end < bitmap.width && bitmap.isSolid(end, j)) ++end;
-      const Eigen::Vector2d low = bitmap.origin + bitmap.cellSize * Eigen::Vector2d(i, j);
-      const Eigen::Vector2d high = bitmap.origin + bitmap.cellSize * Eigen::Vector2d(end, j + 1);
+      const Eigen::Vector2d low = bitmap.origin + bitmap.cellSize * Eigen::Vector2d(double(i), double(j));
+      const Eigen::Vector2d high = bitmap.origin + bitmap.cellSize * Eigen::Vector2d(double(end), double(j + 1));
       list.boxes.push_back({toVec3(Eigen::Vector2d(0.5 * (low + high))), Mat3::Identity(),
                             Vec3(0.5f * cell * float(end - i), 0.5f * cell, scale.groundFront), colour});
       i = end;

@@ -108,6 +108,8 @@ TEST(TerrainRope, HooksWhereTheRayFirstMeetsTheGround) {
   NinjaRope& rope = addRope(world, "worm", 10.0);
   ASSERT_TRUE(rope.fire(world, Vec(1, 1)));
   expectHookAt(rope, Vec(0, 4.5), Vec(0, -1), 0.5 * std::sqrt(2.0));
+  std::printf("hook on the simplified outline: %.2e m from the traced one's\n",
+              (rope.pivots()[0] - Vec(0, 4.5 - NinjaRope::cornerOffset)).norm());
   // Nothing within reach: no hook.
   NinjaRope& shortRope = addRope(world, "worm", 2.0);
   EXPECT_FALSE(shortRope.fire(world, Vec(1, 1)));
@@ -170,6 +172,8 @@ TEST(TerrainRope, ACornerBlownAwayIsNoLongerAPivot) {
   EXPECT_EQ(rope.pivots().size(), 1u);
   EXPECT_EQ(rope.releasesByExplosion(), 0);
   EXPECT_NEAR(rope.length(), length, 5e-3);
+  std::printf("corner blown away: %zu pivot left, length kept to %.2e m\n", rope.pivots().size(),
+              std::abs(rope.length() - length));
   for (int step = 0; step < 30; ++step) world.step();
   EXPECT_TRUE(rope.attached());
   EXPECT_EQ(rope.pivots().size(), 1u);  // nothing left to wrap round
@@ -378,6 +382,13 @@ TEST(TerrainRope, ReplaysTheLevelFromItsTimeline) {
   EXPECT_LT(worstFlight, 0.01);
   EXPECT_GT(w.position.x(), 9.44);
   EXPECT_NEAR(w.position.y(), 9.44 + r, 0.01) << "on the cliff";
+  // The same scene again gives the same run, bit for bit (craters and wraps included).
+  Scene again = testing::loadBuiltinScene("ninja_rope_terrain");
+  auto& second = std::get<World<2>>(again.world);
+  for (int step = 0; step < steps; ++step) second.step();
+  const Body<2>& w2 = second.bodies()[size_t(worm)];
+  EXPECT_TRUE(w2.position == w.position && w2.linearVelocity == w.linearVelocity && w2.rotation == w.rotation);
+  EXPECT_EQ(findTerrain(second)->bitmap().solid, terrain.bitmap().solid);
   std::printf("terrain level: stretch %.2e m, %d wraps and unwraps at outline corners, released by the crater at t = "
               "%.2f s, flight error %.2e m over %.2f s, ends at (%.2f, %.4f) on the cliff (expected y %.4f)\n",
               worstStretch, rope.wrapsMade(), releaseTime, worstFlight, flightTime, w.position.x(), w.position.y(), 9.44 + r);

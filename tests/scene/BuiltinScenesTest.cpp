@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "physics/constraints/DistanceConstraint.h"
 #include "tests/support/SceneFiles.h"
 
@@ -88,6 +90,20 @@ TEST(BuiltinScenes, ReadmeNinjaRopeTimelineLoads) {
   auto& world = std::get<World<2>>(loaded.world);
   for (int step = 0; step < 120; ++step) world.step();
   EXPECT_TRUE(world.isFinite());
+}
+
+// The terrain level's fields shown in the README's Demos section are the built-in
+// scene's own, value for value.
+TEST(BuiltinScenes, ReadmeTerrainLevelIsTheBuiltInScenes) {
+  const std::string readme = testing::readFile(std::string(TETHER_ASSET_DIR) + "/../README.md");
+  const std::string open = "```json\n\"terrain\": {";
+  const size_t start = readme.find(open);
+  ASSERT_NE(start, std::string::npos);
+  const size_t end = readme.find("```", start + open.size());
+  const auto shown = nlohmann::json::parse("{" + readme.substr(start + 8, end - start - 8) + "}");
+  const auto scene = nlohmann::json::parse(testing::readFile(testing::builtinScenePath("ninja_rope_terrain")));
+  EXPECT_EQ(shown.at("terrain"), scene.at("terrain"));
+  EXPECT_EQ(shown.at("ninja_rope"), scene.at("ninja_rope"));
 }
 
 }  // namespace

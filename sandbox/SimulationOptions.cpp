@@ -8,6 +8,7 @@
 #include "sandbox/Interruption.h"
 #include "sandbox/NumberFormat.h"
 #include "sandbox/SceneCatalog.h"
+#include "sandbox/SceneImages.h"
 
 namespace tether::sandbox {
 
@@ -109,7 +110,7 @@ long stepsToRun(const SimulationOptions& o, const SceneInfo& info, double dt) {
 
 Scene loadSceneFile(const std::string& sceneArgument) {
   const std::string path = resolveScenePath(sceneArgument);
-  return loadScene(readTextFile(path), path);
+  return loadScene(readTextFile(path), path, imagesBesideScene(path));
 }
 
 void applySimulationOptions(Scene& scene, const SimulationOptions& options) {

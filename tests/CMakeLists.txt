@@ -6,7 +6,7 @@ function(tether_test_suite name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_definitions(${name} PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")
-  target_link_libraries(${name} PRIVATE tether_scene GTest::gtest_main tether_warnings)
+  target_link_libraries(${name} PRIVATE tether_scene tether_scene_images GTest::gtest_main tether_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -29,6 +29,8 @@ tether_test_suite(physics_tests
   physics/JointTest.cpp
   physics/ContactTest.cpp
   physics/NinjaRopeTest.cpp
+  physics/MarchingSquaresTest.cpp
+  physics/TerrainTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.
@@ -37,6 +39,7 @@ tether_test_suite(scene_tests
   scene/SceneErrorTest.cpp
   scene/BuiltinScenesTest.cpp
   scene/FuzzRegressionTest.cpp
+  scene/TerrainSceneTest.cpp
 )
 target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")
 

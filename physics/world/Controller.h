@@ -26,7 +26,9 @@ class Controller {
   // state (WorldState.h); restoreState throws std::invalid_argument for numbers that
   // saveState did not write.
   virtual void saveState(std::vector<double>& /*out*/) const {}
-  virtual void restoreState(std::span<const double> in) {
+  // The world is the one being restored (its bodies already are): a controller may change
+  // it as it did when it ran (a terrain carves its craters again).
+  virtual void restoreState(World<D>& /*world*/, std::span<const double> in) {
     if (!in.empty()) throw std::invalid_argument("this controller keeps no state");
   }
 };

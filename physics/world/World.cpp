@@ -430,7 +430,6 @@ void World<D>::restoreState(const WorldState<D>& state) {
     }
   }
   for (size_t i = 0; i < constraints_.size(); ++i) constraints_[i]->restoreOwnState(state.constraints[i].own);
-  for (size_t i = 0; i < controllers_.size(); ++i) controllers_[i]->restoreState(state.controllers[i]);
   solver_->restoreState(state.solver);
   for (size_t i = 0; i < bodies_.size(); ++i) {
     const BodyState<D>& saved = state.bodies[i];
@@ -456,6 +455,8 @@ void World<D>::restoreState(const WorldState<D>& state) {
     contact->lastStepImpulse() = c.lastStep;
     contacts_.push_back(std::move(contact));
   }
+  // Controllers last: they may read (or, as a terrain does, change) the restored world.
+  for (size_t i = 0; i < controllers_.size(); ++i) controllers_[i]->restoreState(*this, state.controllers[i]);
   rowsLaidOut_ = false;
   stepCount_ = state.stepCount;
   timeBase_ = state.timeBase;

@@ -78,9 +78,9 @@ TEST_F(Fault, DevicesAndFifosAreWrittenLinksWrittenThrough) {
 TEST_F(Fault, AVideoCutShortIsAnError) {
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
   const fs::path video = dir_ / "cut.mp4", state = dir_ / "state.json";
-  const Result r = run("run pendulum --steps 400 --size 320x180 --video " + video.string() + " --state-out " +
+  const Result r = run("run pendulum --steps 200 --size 160x90 --video " + video.string() + " --state-out " +
                            state.string(),
-                       "ulimit -f 8;");
+                       "ulimit -f 2;");
   expectOneLineError(r, 1, "--video");
   EXPECT_FALSE(fs::exists(video));
   EXPECT_FALSE(fs::exists(state)) << "the state was written although the video failed";

@@ -44,7 +44,7 @@ tether_test_suite(scene_tests
 target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
-add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp cli/FaultTest.cpp)
+add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp cli/FaultTest.cpp cli/CommandLineFuzzTest.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(cli_tests PRIVATE
   SANDBOX_EXECUTABLE="$<TARGET_FILE:sandbox>"

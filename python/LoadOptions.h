@@ -12,7 +12,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "sandbox/SimulationOptions.h"
+#include "sandbox/commands/SimulationOptions.h"
 
 namespace tether::python {
 

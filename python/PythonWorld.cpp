@@ -4,10 +4,10 @@
 #include <limits>
 #include <sstream>
 
-#include "sandbox/CommandError.h"
-#include "sandbox/OutputFile.h"
-#include "sandbox/StateWriter.h"
-#include "sandbox/TraceLines.h"
+#include "sandbox/commands/CommandError.h"
+#include "sandbox/output/OutputFile.h"
+#include "sandbox/output/StateWriter.h"
+#include "sandbox/output/TraceLines.h"
 
 namespace tether::python {
 

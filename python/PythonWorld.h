@@ -16,10 +16,10 @@
 
 #include "physics/scene/Scene.h"
 #include "python/ColumnTable.h"
-#include "sandbox/FrameOptions.h"
-#include "sandbox/SimulationOptions.h"
-#include "sandbox/SnapshotCommand.h"
-#include "sandbox/SolverLab.h"
+#include "sandbox/drawing/FrameOptions.h"
+#include "sandbox/commands/SimulationOptions.h"
+#include "sandbox/commands/SnapshotCommand.h"
+#include "sandbox/panels/SolverLab.h"
 
 namespace tether::python {
 

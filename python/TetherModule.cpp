@@ -16,10 +16,10 @@
 #include "python/ColumnTable.h"
 #include "python/LoadOptions.h"
 #include "python/PythonWorld.h"
-#include "sandbox/CommandError.h"
-#include "sandbox/SceneCatalog.h"
-#include "sandbox/SolverComparison.h"
-#include "sandbox/TraceLines.h"
+#include "sandbox/commands/CommandError.h"
+#include "sandbox/commands/SceneCatalog.h"
+#include "sandbox/commands/SolverComparison.h"
+#include "sandbox/output/TraceLines.h"
 
 namespace py = pybind11;
 using tether::python::ColumnTable;

@@ -44,7 +44,7 @@ target_include_directories(tether_image PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tether_image PUBLIC PkgConfig::STB PRIVATE tether_warnings)
 
 # The level images scene files name, read and decoded for the scene loader.
-add_library(tether_scene_images STATIC SceneImages.cpp)
+add_library(tether_scene_images STATIC commands/SceneImages.cpp)
 target_include_directories(tether_scene_images PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tether_scene_images PUBLIC tether_scene tether_image PRIVATE tether_warnings)
 
@@ -68,34 +68,39 @@ target_link_libraries(tether_render
   PUBLIC Eigen3::Eigen tether_glad tether_imgui_opengl3 PkgConfig::IMGUI tether_image
   PRIVATE PkgConfig::OSMESA tether_warnings)
 
-# Everything of the program but main(), so the tests can drive its parts.
+# Everything of the program but main(), so the tests can drive its parts, by role:
+#   commands/  the command line (read once into plans) and the commands that carry them out
+#   output/    the files a run writes, behind one all-or-nothing commit
+#   drawing/   the picture of a world: its draw list, how frames look and are framed
+#   panels/    the ImGui panels, and the solver lab that records what the solver panel shows
+#   window/    the GLFW window and its input
 add_library(tether_sandbox STATIC
-  CommandError.cpp
-  CommandLine.cpp
-  FrameOptions.cpp
-  FrameRecorder.cpp
-  FrameView.cpp
-  Interruption.cpp
-  ListCommand.cpp
-  MetricsWriter.cpp
-  OffscreenFrames.cpp
-  OutputFile.cpp
-  Progress.cpp
-  RunCommand.cpp
-  SceneCatalog.cpp
-  SceneDrawing.cpp
-  SimulationOptions.cpp
-  SnapshotCommand.cpp
-  SolverComparison.cpp
-  SolverLab.cpp
-  Spelling.cpp
-  StateReader.cpp
-  StateWriter.cpp
-  TraceLines.cpp
-  TraceWriter.cpp
-  VideoEncoder.cpp
-  ViewCommand.cpp
+  commands/CommandError.cpp
+  commands/CommandLine.cpp
+  commands/Interruption.cpp
+  commands/ListCommand.cpp
+  commands/Progress.cpp
+  commands/RunCommand.cpp
+  commands/SceneCatalog.cpp
+  commands/SimulationOptions.cpp
+  commands/SnapshotCommand.cpp
+  commands/SolverComparison.cpp
+  commands/Spelling.cpp
+  commands/ViewCommand.cpp
+  drawing/FrameOptions.cpp
+  drawing/FrameView.cpp
+  drawing/OffscreenFrames.cpp
+  drawing/SceneDrawing.cpp
+  output/FrameRecorder.cpp
+  output/MetricsWriter.cpp
+  output/OutputFile.cpp
+  output/StateReader.cpp
+  output/StateWriter.cpp
+  output/TraceLines.cpp
+  output/TraceWriter.cpp
+  output/VideoEncoder.cpp
   panels/ControlPanel.cpp
+  panels/SolverLab.cpp
   panels/SolverPanel.cpp
   window/Window.cpp
 )

@@ -11,10 +11,10 @@
 
 #include <iostream>
 
-#include "sandbox/CommandError.h"
-#include "sandbox/CommandLine.h"
-#include "sandbox/Interruption.h"
-#include "sandbox/ListCommand.h"
+#include "sandbox/commands/CommandError.h"
+#include "sandbox/commands/CommandLine.h"
+#include "sandbox/commands/Interruption.h"
+#include "sandbox/commands/ListCommand.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "sandbox/SceneCatalog.h"
+#include "sandbox/commands/SceneCatalog.h"
 #include "sandbox/bench/DiscreteCatenary.h"
 
 namespace tether::sandbox {

@@ -16,14 +16,14 @@
 #include <sstream>
 
 #include "physics/scene/SceneLoader.h"
-#include "sandbox/CommandError.h"
-#include "sandbox/OutputFile.h"
-#include "sandbox/TraceWriter.h"
+#include "sandbox/commands/CommandError.h"
+#include "sandbox/output/OutputFile.h"
+#include "sandbox/output/TraceWriter.h"
 #include "sandbox/bench/BenchReport.h"
 #include "sandbox/bench/BenchSimulation.h"
 #include "sandbox/bench/PlotScript.h"
-#include "sandbox/Progress.h"
-#include "sandbox/Interruption.h"
+#include "sandbox/commands/Progress.h"
+#include "sandbox/commands/Interruption.h"
 
 extern char** environ;
 

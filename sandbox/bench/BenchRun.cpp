@@ -7,8 +7,8 @@
 
 #include "physics/scene/SceneLoader.h"
 #include "physics/world/Measures.h"
-#include "sandbox/Interruption.h"
-#include "sandbox/SimulationOptions.h"
+#include "sandbox/commands/Interruption.h"
+#include "sandbox/commands/SimulationOptions.h"
 #include "sandbox/bench/BenchSimulation.h"
 
 namespace tether::sandbox {

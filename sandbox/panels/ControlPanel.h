@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "physics/solvers/SolverSettings.h"
-#include "sandbox/SceneDrawing.h"
+#include "sandbox/drawing/SceneDrawing.h"
 
 namespace tether::sandbox {
 

@@ -6,7 +6,7 @@
 // lambda, for the substep being solved.
 
 #include "physics/world/World.h"
-#include "sandbox/SolverLab.h"
+#include "sandbox/panels/SolverLab.h"
 
 namespace tether::sandbox {
 

@@ -1,6 +1,6 @@
 #pragma once
 // What the renderer draws: a flat list of primitives in world coordinates (metres).
-// The sandbox builds it from a world with a pure function (sandbox/SceneDrawList.h);
+// The sandbox builds it from a world with a pure function (sandbox/drawing/SceneDrawing.h);
 // the renderer knows nothing of bodies, constraints or solvers.
 
 #include <Eigen/Core>

@@ -11,10 +11,10 @@
 #include "physics/scene/SceneLoader.h"
 #include <filesystem>
 
-#include "sandbox/FrameRecorder.h"
-#include "sandbox/FrameView.h"
-#include "sandbox/SceneCatalog.h"
-#include "sandbox/SceneDrawing.h"
+#include "sandbox/output/FrameRecorder.h"
+#include "sandbox/drawing/FrameView.h"
+#include "sandbox/commands/SceneCatalog.h"
+#include "sandbox/drawing/SceneDrawing.h"
 #include "sandbox/render/OffscreenRenderer.h"
 
 namespace {

@@ -16,8 +16,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sandbox/CommandLine.h"
-#include "sandbox/SnapshotCommand.h"
+#include "sandbox/commands/CommandLine.h"
+#include "sandbox/commands/SnapshotCommand.h"
 #include "sandbox/render/Image.h"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "physics/scene/SceneLoader.h"
-#include "sandbox/SceneImages.h"
+#include "sandbox/commands/SceneImages.h"
 
 namespace tether::testing {
 

@@ -87,6 +87,7 @@ add_library(tether_sandbox STATIC
   commands/SolverComparison.cpp
   commands/Spelling.cpp
   commands/ViewCommand.cpp
+  commands/ViewSession.cpp
   drawing/FrameOptions.cpp
   drawing/FrameView.cpp
   drawing/OffscreenFrames.cpp
@@ -99,9 +100,13 @@ add_library(tether_sandbox STATIC
   output/TraceLines.cpp
   output/TraceWriter.cpp
   output/VideoEncoder.cpp
+  output/WindowRecording.cpp
   panels/ControlPanel.cpp
   panels/SolverLab.cpp
   panels/SolverPanel.cpp
+  panels/TimePlots.cpp
+  panels/ViewLayout.cpp
+  window/ScriptedInput.cpp
   window/Window.cpp
 )
 target_compile_definitions(tether_sandbox PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}")

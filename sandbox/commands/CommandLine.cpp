@@ -169,6 +169,12 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
   viewCommand->add_option("--exit-after", view.exitAfter, "Close after this many frames");
   viewCommand->add_flag("--paused", view.paused, "Start paused");
   viewCommand->add_flag("--hide-ui", view.hideUi, "No panels: only the scene, as `snapshot` draws it");
+  std::string viewCompare;
+  auto* viewCompareOption =
+      viewCommand->add_option("--compare", viewCompare, "The scene under 2 to 4 solvers (a,b,c), in tiles stepped together");
+  viewCommand->add_option("--ui-scale", view.uiScale, "The panels' size, 0.5 to 4 (projectors; default 1)");
+  auto* input = viewCommand->add_option("--input", view.input, "Replay key and mouse events from this file (JSON)");
+  auto* recordTo = viewCommand->add_option("--record-to", view.recordTo, "Where V records the window: F.mp4, F.gif or a folder");
   addSimulation(*viewCommand, viewSimulation, false);
   addLook(*viewCommand, viewLook);
 
@@ -292,6 +298,20 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
       usage("--screenshot: expected a file ending in .png, got '" + view.screenshot + "'");
     }
     view.look = checkedFrameSettings(viewLook, 1280, 720);
+    requireName(view.input, input);
+    requireName(view.recordTo, recordTo);
+    if (!(view.uiScale >= 0.5f && view.uiScale <= 4.0f)) usage("--ui-scale: expected a number from 0.5 to 4");
+    if (viewCompareOption->count() > 0) {
+      view.compare = viewCompare == "all" ? availableSolvers() : parseNameList(viewCompare, "--compare");
+      if (view.compare.size() < 2 || view.compare.size() > 4) {
+        usage("--compare: the window shows 2 to 4 solvers side by side, got " + std::to_string(view.compare.size()));
+      }
+      for (const std::string& solver : view.compare) {
+        SimulationOptions check;
+        check.solver = solver;
+        checkSimulationOptions(check);
+      }
+    }
     return view;
   }
 

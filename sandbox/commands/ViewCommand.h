@@ -4,6 +4,7 @@
 // --screenshot F.png --exit-after N captures the window after N frames and quits (tests).
 
 #include <string>
+#include <vector>
 
 #include "sandbox/drawing/FrameOptions.h"
 #include "sandbox/commands/SimulationOptions.h"
@@ -19,6 +20,10 @@ struct ViewPlan {
   bool hideUi = false;
   SimulationOptions simulation;
   FrameSettings look;
+  std::vector<std::string> compare;  // 2 to 4 solvers: the scene under each, in tiles stepped together
+  float uiScale = 1.0f;              // the panels' size, for projectors (times the display's own scale)
+  std::string input;                 // key and mouse events to replay (ScriptedInput.h)
+  std::string recordTo;              // where V records the window (default tether_recording_N.mp4)
 };
 
 int viewCommand(const ViewPlan& plan);

@@ -1,5 +1,7 @@
 #include "sandbox/drawing/FrameView.h"
 
+#include <algorithm>
+
 #include "sandbox/commands/Interruption.h"
 
 namespace tether::sandbox {
@@ -8,9 +10,14 @@ FrameView frameView(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, i
   FrameView view;
   view.camera = render::frameBounds(bounds, dimension, float(width) / float(height));
   view.grid = render::gridFor(bounds, dimension);
+  // A scene's camera frames what it shows as a 16:9 frame does; a narrower frame (the
+  // window's scene beside its panels) shows that whole width too, and so more height.
+  const float aspect = float(width) / float(height);
+  const float narrower = (16.0f / 9.0f) / aspect;
+  const float widen = narrower > 1.001f ? narrower : 1.0f;  // 16:9 itself (720x405 too) as it is
   if (hint.center) view.camera.target = hint.center->cast<float>();
-  if (hint.height) view.camera.orthoHeight = float(*hint.height);
-  if (hint.distance) view.camera.distance = float(*hint.distance);
+  if (hint.height) view.camera.orthoHeight = float(*hint.height) * widen;
+  if (hint.distance) view.camera.distance = float(*hint.distance) * widen;
   if (hint.yawDegrees) view.camera.yawDegrees = float(*hint.yawDegrees);
   if (hint.pitchDegrees) view.camera.pitchDegrees = float(*hint.pitchDegrees);
   return view;

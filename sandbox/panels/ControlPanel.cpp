@@ -26,12 +26,11 @@ bool nameCombo(const char* label, std::string& current, const std::vector<std::s
 }  // namespace
 
 void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vector<std::string>& sceneIds,
-                      const std::vector<std::string>& solverNames) {
-  // Top right: the overlay text is top left and the legend bottom right.
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x - 10.0f, 10.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Tether");
+                      const std::vector<std::string>& solverNames, float x, float y, float width, float height,
+                      const std::function<void()>& more) {
+  ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
+  ImGui::Begin("Tether", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
   std::string scene = status.sceneId;
   if (nameCombo("scene", scene, sceneIds)) c.sceneRequest = scene;
@@ -49,7 +48,9 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   if (ImGui::Button("Restart")) c.restartRequested = true;
   ImGui::SameLine();
   if (ImGui::Button("Frame")) c.reframeRequested = true;
-  ImGui::SliderFloat("speed", &c.speed, 0.05f, 8.0f, "%.2f steps/frame", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("speed", &c.speed, 0.05f, 8.0f, "%.2f x real time", ImGuiSliderFlags_Logarithmic);
+  if (status.behind) ImGui::TextColored(ImVec4(0.75f, 0.35f, 0.0f, 1.0f), "slower than that: the steps take too long");
+  if (!status.recording.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1.0f), "recording to %s (V stops)", status.recording.c_str());
 
   ImGui::Separator();
   ImGui::TextUnformatted("Solver (applies from the next step)");
@@ -82,8 +83,10 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   ImGui::SameLine();
   ImGui::Checkbox("constraint values", &c.draw.constraintLabels);
   ImGui::Checkbox("overlay", &c.draw.overlay);
-  ImGui::TextDisabled("drag: %s   wheel: zoom   space: play   S: step   R: restart",
-                      status.dimension == 3 ? "orbit, right drag: pan" : "pan");
+  ImGui::TextWrapped("drag: %s, on a body: grab it; wheel: zoom; space: play; S: step; R: restart; V: record; "
+                     "L: reload the scene file",
+                     status.dimension == 3 ? "orbit, right drag: pan" : "pan");
+  if (more) more();
   ImGui::End();
 }
 

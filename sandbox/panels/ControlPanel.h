@@ -5,6 +5,7 @@
 // coloured and labelled, and the scene picker. It edits a ViewControls; the view
 // command acts on what changed.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace tether::sandbox {
 
 struct ViewControls {
   bool playing = true;
-  float speed = 1.0f;  // steps per frame: 1 is real time at 60 Hz for dt = 1/60 s
+  float speed = 1.0f;  // a multiple of real time (RealTimeClock)
   int stepRequests = 0;
   bool restartRequested = false;
   bool reframeRequested = false;
@@ -36,9 +37,14 @@ struct ViewStatus {
   double energy = 0.0;
   std::string message;  // e.g. why the simulation stopped
   std::string keys;     // the scene's own keys (a ninja rope's), when it has any
+  bool behind = false;  // the last frame could not keep up with the speed asked for
+  std::string recording;  // where the window is being recorded to, when it is
 };
 
+// In a window of its own filling the rectangle (the window's side bar), with `more`
+// drawn below (the plots over time, the history).
 void drawControlPanel(ViewControls& controls, const ViewStatus& status, const std::vector<std::string>& sceneIds,
-                      const std::vector<std::string>& solverNames);
+                      const std::vector<std::string>& solverNames, float x, float y, float width, float height,
+                      const std::function<void()>& more);
 
 }  // namespace tether::sandbox

@@ -44,11 +44,21 @@ void numberCell(double value) {
 }  // namespace
 
 template <int D>
-void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelState& state) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(10.0f, display.y - 10.0f), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
-  ImGui::SetNextWindowSize(ImVec2(std::min(900.0f, display.x * 0.66f), display.y * 0.48f), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Solver");
+void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelState& state, PanelPlacement& placement) {
+  if (placement.docked) {
+    ImGui::SetNextWindowPos(ImVec2(placement.x, placement.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(placement.width, placement.height), ImGuiCond_Always);
+  } else {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(10.0f, display.y - 10.0f), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(std::min(900.0f, display.x * 0.66f), display.y * 0.48f), ImGuiCond_FirstUseEver);
+  }
+  const bool open = ImGui::Begin("Solver", nullptr, placement.docked ? ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize : 0);
+  placement.folded = !open;
+  if (!open) {
+    ImGui::End();
+    return;
+  }
 
   state.stepIteration = ImGui::Button("Step iteration");
   ImGui::SameLine();
@@ -158,7 +168,7 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   ImGui::End();
 }
 
-template void drawSolverPanel<2>(const World<2>&, const SolverLab&, SolverPanelState&);
-template void drawSolverPanel<3>(const World<3>&, const SolverLab&, SolverPanelState&);
+template void drawSolverPanel<2>(const World<2>&, const SolverLab&, SolverPanelState&, PanelPlacement&);
+template void drawSolverPanel<3>(const World<3>&, const SolverLab&, SolverPanelState&, PanelPlacement&);
 
 }  // namespace tether::sandbox

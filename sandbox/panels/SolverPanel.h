@@ -19,7 +19,22 @@ struct SolverPanelState {
   int selectedConstraint = -1; // highlighted in the scene, its lambda as a force arrow
 };
 
+// Where the panel goes: docked in a rectangle it fills (the window's bottom dock; it may
+// be folded to its title bar: `folded` says so after the call), or floating where it first
+// appears (snapshots draw it so, at the bottom left).
+struct PanelPlacement {
+  bool docked = false;
+  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;  // docked: the rectangle
+  bool folded = false;                                      // out: the dock is folded
+};
+
 template <int D>
-void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelState& state);
+void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelState& state,
+                     PanelPlacement& placement);
+template <int D>
+void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelState& state) {
+  PanelPlacement floating;
+  drawSolverPanel(world, lab, state, floating);
+}
 
 }  // namespace tether::sandbox

@@ -83,6 +83,14 @@ void FrameTarget::copyToWindow() const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void FrameTarget::copyToWindow(int x, int y, int windowHeight) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolvedFramebuffer_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  const int bottom = windowHeight - y - height_;  // OpenGL counts rows from the bottom
+  glBlitFramebuffer(0, 0, width_, height_, x, bottom, x + width_, bottom + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 Image readFramebuffer(int width, int height) {
   Image image;
   image.width = width;

@@ -24,6 +24,9 @@ class FrameTarget {
   void resolveAndBindForOverlay();  // multisample -> single-sample, then bind that
   Image read() const;               // the single-sample buffer, rows from the top
   void copyToWindow() const;        // the single-sample buffer -> framebuffer 0
+  // The same, to a rectangle of framebuffer 0 with its top left corner at (x, y) pixels from
+  // the window's top left (the window is windowHeight pixels high).
+  void copyToWindow(int x, int y, int windowHeight) const;
 
  private:
   int width_, height_;

@@ -4,6 +4,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "sandbox/render/GlLoader.h"
@@ -28,7 +29,7 @@ bool displayAvailable() {
   return (x11 && *x11) || (wayland && *wayland);
 }
 
-Window::Window(const std::string& title, int width, int height) {
+Window::Window(const std::string& title, int width, int height, float uiScale) {
   if (!displayAvailable() || !glfwInit()) {
     throw render::RenderError("no display to open a window on");
   }
@@ -48,7 +49,12 @@ Window::Window(const std::string& title, int width, int height) {
     render::loadGlFunctions(reinterpret_cast<render::GlProcedureLookup>(&glfwGetProcAddress));
     int framebufferHeight = height;
     glfwGetFramebufferSize(window_, &width, &framebufferHeight);
-    imgui_ = std::make_unique<render::ImGuiLayer>(render::ImGuiLayer::fontPixelsFor(framebufferHeight));
+    float contentScale = 1.0f, unused = 1.0f;
+    glfwGetWindowContentScale(window_, &contentScale, &unused);
+    const float scale = uiScale * std::max(contentScale, 1.0f);
+    fontPixels_ = render::ImGuiLayer::fontPixelsFor(framebufferHeight) * scale;
+    imgui_ = std::make_unique<render::ImGuiLayer>(fontPixels_);
+    ImGui::GetStyle().ScaleAllSizes(scale);
   } catch (...) {
     glfwDestroyWindow(window_);
     glfwTerminate();
@@ -57,6 +63,7 @@ Window::Window(const std::string& title, int width, int height) {
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   glfwSetScrollCallback(window_, onScroll);
   glfwGetCursorPos(window_, &lastX_, &lastY_);
+  lastFrameTime_ = glfwGetTime();
 }
 
 Window::~Window() {
@@ -73,6 +80,9 @@ void Window::framebufferSize(int& width, int& height) const { glfwGetFramebuffer
 WindowInput Window::beginFrame() {
   scrollThisFrame = 0.0;
   glfwPollEvents();
+  const double now = glfwGetTime();
+  frameSeconds_ = now - lastFrameTime_;
+  lastFrameTime_ = now;
   ImGui_ImplGlfw_NewFrame();
   int width = 0, height = 0;
   framebufferSize(width, height);
@@ -82,9 +92,16 @@ WindowInput Window::beginFrame() {
   double x = 0.0, y = 0.0;
   glfwGetCursorPos(window_, &x, &y);
   const ImGuiIO& io = ImGui::GetIO();
+  input.mouseX = float(x);
+  input.mouseY = float(y);
+  const bool leftDown = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  input.leftReleased = leftWasDown_ && !leftDown;
+  leftWasDown_ = leftDown;
   if (!io.WantCaptureMouse) {
     const float dx = float(x - lastX_), dy = float(y - lastY_);
-    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+    input.leftDown = leftDown;
+    input.leftPressed = leftDown && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+    if (leftDown) {
       input.dragX = dx;
       input.dragY = dy;
     }
@@ -102,6 +119,8 @@ WindowInput Window::beginFrame() {
     input.togglePlay = ImGui::IsKeyPressed(GLFW_KEY_SPACE, false);
     input.stepOnce = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) || ImGui::IsKeyPressed(GLFW_KEY_S);
     input.restart = ImGui::IsKeyPressed(GLFW_KEY_R, false);
+    input.toggleRecording = ImGui::IsKeyPressed(GLFW_KEY_V, false);
+    input.reload = ImGui::IsKeyPressed(GLFW_KEY_L, false);
     auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0f : 0.0f; };
     input.swing = held(GLFW_KEY_D) - held(GLFW_KEY_A);
     input.reel = held(GLFW_KEY_Q) - held(GLFW_KEY_W);

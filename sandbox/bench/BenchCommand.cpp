@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -104,53 +105,38 @@ std::string pythonWithMatplotlib() {
 
 // --- choosing what runs -------------------------------------------------------------------
 
-std::vector<BenchCase> chosenCases(const BenchOptions& options) {
-  std::vector<BenchCase> all = benchCases();
-  if (options.scenes.empty()) {
-    if (!options.quick) return all;
-    std::vector<BenchCase> quick;
-    for (BenchCase& c : all) {
-      if (c.quick) quick.push_back(std::move(c));
-    }
-    return quick;
-  }
-  std::vector<BenchCase> chosen;
-  for (const std::string& id : parseNameList(options.scenes, "--scenes")) {
-    bool found = false;
-    for (const BenchCase& c : all) {
-      if (c.id == id) {
-        chosen.push_back(c);
-        found = true;
-      }
-    }
-    if (!found) {
+// The items named in a --scenes or --solvers list, in its order; an unknown name is a
+// usage error that lists the known ones.
+template <typename Item>
+std::vector<Item> chosenByName(const std::vector<Item>& all, const std::string& list, const std::string& option,
+                               const std::string& what) {
+  std::vector<Item> chosen;
+  for (const std::string& id : parseNameList(list, option)) {
+    const auto found = std::find_if(all.begin(), all.end(), [&](const Item& item) { return item.id == id; });
+    if (found == all.end()) {
       std::string names;
-      for (const BenchCase& c : all) names += (names.empty() ? "" : ", ") + c.id;
-      throw CommandError("--scenes: unknown bench scene '" + id + "' (scenes: " + names + ")", exitUsage);
+      for (const Item& item : all) names += (names.empty() ? "" : ", ") + item.id;
+      throw CommandError(option + ": unknown " + what + " '" + id + "' (known: " + names + ")", exitUsage);
     }
+    chosen.push_back(*found);
   }
   return chosen;
 }
 
+std::vector<BenchCase> chosenCases(const BenchOptions& options) {
+  std::vector<BenchCase> all = benchCases();
+  if (!options.scenes.empty()) return chosenByName(all, options.scenes, "--scenes", "bench scene");
+  if (!options.quick) return all;
+  std::vector<BenchCase> quick;
+  for (BenchCase& c : all) {
+    if (c.quick) quick.push_back(std::move(c));
+  }
+  return quick;
+}
+
 std::vector<Contender> chosenContenders(const BenchOptions& options) {
   const std::vector<Contender> all = allContenders();
-  if (options.solvers.empty()) return all;
-  std::vector<Contender> chosen;
-  for (const std::string& id : parseNameList(options.solvers, "--solvers")) {
-    bool found = false;
-    for (const Contender& c : all) {
-      if (c.id == id) {
-        chosen.push_back(c);
-        found = true;
-      }
-    }
-    if (!found) {
-      std::string names;
-      for (const Contender& c : all) names += (names.empty() ? "" : ", ") + c.id;
-      throw CommandError("--solvers: unknown solver or peer '" + id + "' (known: " + names + ")", exitUsage);
-    }
-  }
-  return chosen;
+  return options.solvers.empty() ? all : chosenByName(all, options.solvers, "--solvers", "solver or peer");
 }
 
 void listCases(const std::vector<Contender>& contenders) {

@@ -84,6 +84,17 @@ bool endsWithPng(const std::string& path) {
   return extension == ".png";
 }
 
+// --compare's solvers: "all", or names, each one a solver.
+std::vector<std::string> solverList(const std::string& text) {
+  const std::vector<std::string> solvers = text == "all" ? availableSolvers() : parseNameList(text, "--compare");
+  for (const std::string& solver : solvers) {
+    SimulationOptions check;
+    check.solver = solver;
+    checkSimulationOptions(check);
+  }
+  return solvers;
+}
+
 // An argument CLI11 left over: an unknown option (with the closest known one) or a word
 // nobody asked for.
 void rejectExtras(const CLI::App& command) {
@@ -264,12 +275,7 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
         usage("--compare prints a table only: run one solver at a time for --state-out, --metrics, --trace, "
               "--frames, --video or --resume");
       }
-      run.compare = compare == "all" ? availableSolvers() : parseNameList(compare, "--compare");
-      for (const std::string& solver : run.compare) {
-        SimulationOptions check;
-        check.solver = solver;
-        checkSimulationOptions(check);
-      }
+      run.compare = solverList(compare);
     }
     return run;
   }
@@ -302,14 +308,9 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
     requireName(view.recordTo, recordTo);
     if (!(view.uiScale >= 0.5f && view.uiScale <= 4.0f)) usage("--ui-scale: expected a number from 0.5 to 4");
     if (viewCompareOption->count() > 0) {
-      view.compare = viewCompare == "all" ? availableSolvers() : parseNameList(viewCompare, "--compare");
+      view.compare = solverList(viewCompare);
       if (view.compare.size() < 2 || view.compare.size() > 4) {
         usage("--compare: the window shows 2 to 4 solvers side by side, got " + std::to_string(view.compare.size()));
-      }
-      for (const std::string& solver : view.compare) {
-        SimulationOptions check;
-        check.solver = solver;
-        checkSimulationOptions(check);
       }
     }
     return view;

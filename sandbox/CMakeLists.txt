@@ -91,6 +91,7 @@ add_library(tether_sandbox STATIC
   drawing/FrameOptions.cpp
   drawing/FrameView.cpp
   drawing/OffscreenFrames.cpp
+  drawing/Picking.cpp
   drawing/SceneDrawing.cpp
   output/FrameRecorder.cpp
   output/MetricsWriter.cpp

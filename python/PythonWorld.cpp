@@ -111,14 +111,38 @@ void PythonWorld::step(long n) {
   });
 }
 
+namespace {
+
+// Inside a step as after one: a body's state that is no longer finite is a divergence
+// (tether.DivergedError), as stepChecked says of whole steps.
+template <int D>
+void checkFinite(const World<D>& world) {
+  if (!world.isFinite()) {
+    throw CommandError("the simulation diverged inside step " + std::to_string(world.stepCount() + 1) +
+                           ": a body's state is not finite",
+                       sandbox::exitDiverged);
+  }
+}
+
+}  // namespace
+
 void PythonWorld::advanceIteration() {
-  visit([](auto& world) { world.advanceIteration(); });
+  visit([](auto& world) {
+    world.advanceIteration();
+    checkFinite(world);
+  });
 }
 void PythonWorld::advanceSubstep() {
-  visit([](auto& world) { world.advanceSubstep(); });
+  visit([](auto& world) {
+    world.advanceSubstep();
+    checkFinite(world);
+  });
 }
 void PythonWorld::advancePhase() {
-  visit([](auto& world) { world.advancePhase(); });
+  visit([](auto& world) {
+    world.advancePhase();
+    checkFinite(world);
+  });
 }
 
 ColumnTable PythonWorld::trace(long steps, const std::vector<std::string>& constraints) {
@@ -127,6 +151,17 @@ ColumnTable PythonWorld::trace(long steps, const std::vector<std::string>& const
     sandbox::TraceFilter filter;
     filter.constraints = constraints;
     TraceTable<D> trace(world, filter);
+    // Lines in memory, 18 columns each: a guard against gigabytes by accident, as the
+    // command line's against a file too large.
+    constexpr double maxLines = 5e6;
+    const SolverSettings& s = world.settings().solver;
+    const double lines = double(steps) * s.substeps * (s.iterations + world.solver().relaxIterations(s)) *
+                         double(trace.rowsPerIteration());
+    if (lines > maxLines) {
+      throw CommandError("steps: this trace would hold " + std::to_string(long(lines)) + " lines, more than the " +
+                             std::to_string(long(maxLines)) + " it may; trace fewer steps or name constraints=",
+                         sandbox::exitUsage);
+    }
     BothSinks both(lab_, trace);
     {
       LabRestored restored(world, lab_);

@@ -143,11 +143,12 @@ std::string describe(const PythonWorld& world) {
     where = "inside step " + std::to_string(world.stepCount() + 1) + " (substep " + std::to_string(world.substep()) +
             ", " + std::to_string(world.iterationsDone()) + " iterations done)";
   }
+  auto count = [](size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
   return "<tether.World '" + world.info().name + "' " + std::to_string(world.dimension()) + "D, " +
-         std::to_string(world.bodyCount()) + " bodies, " + std::to_string(world.constraintCount()) +
-         " constraints; " + where + ", t = " + std::string(py::repr(py::float_(world.time()))) + " s, next phase " +
-         world.phaseName() + "; " + s.type + " x" + std::to_string(s.iterations) + " iterations, " +
-         std::to_string(s.substeps) + " substep(s)>";
+         count(size_t(world.bodyCount()), "body", "bodies") + ", " +
+         count(size_t(world.constraintCount()), "constraint", "constraints") + "; " + where + ", t = " +
+         std::string(py::repr(py::float_(world.time()))) + " s, next phase " + world.phaseName() + "; " + s.type + " x" +
+         count(size_t(s.iterations), "iteration", "iterations") + ", " + count(size_t(s.substeps), "substep", "substeps") + ">";
 }
 
 py::array rgbArray(const tether::render::Image& image) {

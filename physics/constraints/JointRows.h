@@ -124,8 +124,9 @@ struct AxisDrive {
       rows[k].kind = RowKind::Motor;
       rows[k].C = 0.0;
       rows[k].targetSpeed = speed;
-      rows[k].lower = -maxForce;  // per second; RowTargets.h makes it an impulse (times h)
+      rows[k].lower = -maxForce;  // a force: RowTargets.h makes it an impulse (times h)
       rows[k].upper = maxForce;
+      rows[k].boundsAreForces = true;
     }
   }
 };

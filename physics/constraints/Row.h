@@ -69,6 +69,9 @@ struct Row {
   double bounce = 0.0;        // contact normals: separating speed wanted (restitution)
   double rate = 0.0;          // a moving target, dC/dt = J v - rate (a rope reeling at dL/dt)
   bool keepsBias = false;     // the bias is a target, not a position correction
+  // lower and upper came as a force or torque (N, N m: a motor's, a grab's maximum
+  // force), not as an impulse: RowTargets.h makes them the impulse of one substep.
+  bool boundsAreForces = false;
   // Friction rows: |lambda| <= friction * lambda of the contact's normal row, which is
   // frictionNormalOffset rows before this one (0: not a friction row).
   int frictionNormalOffset = 0;

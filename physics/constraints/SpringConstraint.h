@@ -6,6 +6,7 @@
 // as stiffness k (N/m) and damping c (N s/m).
 
 #include "physics/constraints/AnchorDistance.h"
+#include "physics/constraints/SpringStiffness.h"
 
 namespace tether {
 
@@ -14,10 +15,7 @@ class SpringConstraint final : public AnchorDistanceConstraint<D> {
  public:
   using Vec = typename Space<D>::Vec;
 
-  struct Stiffness {
-    double hertz = 0.0, dampingRatio = 0.0;    // either these
-    double stiffness = 0.0, damping = 0.0;     // or these (N/m, N s/m)
-  };
+  using Stiffness = SpringStiffness;
 
   SpringConstraint(std::string name, int bodyA, int bodyB, Vec anchorA, Vec anchorB, double length, double hertz,
                    double dampingRatio)
@@ -31,10 +29,7 @@ class SpringConstraint final : public AnchorDistanceConstraint<D> {
   void buildRows(std::span<const Body<D>> bodies, Row<D>* rows) const override {
     this->buildDistanceRow(bodies, rows[0]);
     rows[0].kind = RowKind::Equality;
-    rows[0].hertz = stiffness_.hertz;
-    rows[0].dampingRatio = stiffness_.dampingRatio;
-    rows[0].stiffness = stiffness_.stiffness;
-    rows[0].damping = stiffness_.damping;
+    setSpring(rows[0], stiffness_);
   }
 
   // A spring's stretch is what it is for, not a failure: its C (in the trace and the

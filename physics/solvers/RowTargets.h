@@ -3,8 +3,10 @@
 // stabilisation: applied after every solver's prepare(), so that a motor, a spring and
 // a bouncing contact mean the same thing under every solver.
 //
+//   Forces    bounds given as a force or torque (Row::boundsAreForces: a motor's
+//             maximum torque, a grab's maximum force) become the impulse of one
+//             substep: lower h, upper h, so |lambda| / h never exceeds the force
 //   Motor     J v -> target speed:                 b = -targetSpeed
-//             the row's bounds arrive as max force or torque and become impulses, times h
 //   Spring    soft row (Catto, "Soft Constraints", GDC 2011; Box2D v3 b2MakeSoft), the
 //             implicit Euler step of a spring k and damper c on the row:
 //             gamma = 1 / (h (c + h k)),  b = k C / (c + h k),  effective mass 1 / (K + gamma)
@@ -45,10 +47,12 @@ template <int D>
 void applyRowTargets(std::span<Row<D>> rows, double h) {
   for (Row<D>& row : rows) {
     row.bias -= row.rate;
+    if (row.boundsAreForces) {  // the impulse of one substep
+      row.lower *= h;
+      row.upper *= h;
+    }
     if (row.kind == RowKind::Motor) {
       row.bias = -row.targetSpeed;
-      row.lower *= h;  // the bounds came as force or torque: the impulse of one substep
-      row.upper *= h;
       row.keepsBias = true;
     } else if (const SpringCoefficients spring = springOf(row); spring.k > 0.0 && row.effectiveMass > 0.0) {
       const double K = 1.0 / row.effectiveMass;

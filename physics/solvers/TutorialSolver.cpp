@@ -33,8 +33,11 @@ void TutorialSolver<D>::iterate(SolverContext<D>& context) {
     const double constraintMass =
         a.inverseMass * row.linearA.squaredNorm() + b.inverseMass * row.linearB.squaredNorm();
     if (constraintMass == 0.0) continue;
-    const double unclamped = -(jv + row.bias) / constraintMass;
-    const double lambda = std::clamp(unclamped, row.lower, row.upper);  // per iteration
+    const double unclamped = -(jv + row.bias + row.softness * row.lambda) / (constraintMass + row.softness);
+    double lambda = std::clamp(unclamped, row.lower, row.upper);  // per iteration
+    // and for the sum of the iterations (only a two-sided bound can act here)
+    if (row.lambda + lambda > row.upper) lambda = row.upper - row.lambda;
+    if (row.lambda + lambda < row.lower) lambda = row.lower - row.lambda;
     a.linearVelocity += a.inverseMass * lambda * row.linearA;
     b.linearVelocity += b.inverseMass * lambda * row.linearB;
     row.lambda += lambda;

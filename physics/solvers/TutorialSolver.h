@@ -12,6 +12,16 @@
 // Every iteration applies its own lambda: nothing is accumulated, clamped or warm
 // started. (A rope's lambda is clamped per iteration, so that it still cannot push.)
 // The settings' beta is ignored: the tutorial's bias factor is 0.01.
+//
+// Rows the tutorial has no counterpart for (springs, motors, a mouse grab) are solved the
+// way they mean under every solver, in the tutorial's linear-only terms:
+//   a soft row (gamma > 0, RowTargets.h) keeps its spring: lambda = -(J v + b + gamma
+//     lambda_sum) / (constraintMass + gamma), lambda_sum the impulse of its iterations so
+//     far (gamma = 0 for the tutorial's rods: the formula above);
+//   a row's bounds hold for the sum of its iterations as well as for each one, so a
+//     motor's torque or a grab's force is never exceeded over the step (the tutorial's
+//     own bounds, 0 or infinite, are met by the per-iteration clamp already).
+// Angular terms stay out, so a grab away from a body's centre pulls it without turning it.
 
 #include "physics/solvers/Solver.h"
 

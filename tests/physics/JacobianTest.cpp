@@ -14,6 +14,7 @@
 #include "physics/constraints/BallSocketConstraint.h"
 #include "physics/constraints/DistanceConstraint.h"
 #include "physics/constraints/HingeConstraint.h"
+#include "physics/constraints/MouseConstraint.h"
 #include "physics/constraints/OrientationConstraint.h"
 #include "physics/constraints/PrismaticConstraint.h"
 #include "physics/constraints/RopeConstraint.h"
@@ -158,6 +159,11 @@ void checkAllTypes(unsigned seed, bool staticA) {
   // A contact made where the bodies are now, normal from a random direction.
   ContactPoint<D> point{0, 1, random.vec(1.0).normalized(), bodies[0].worldPoint(anchorA), bodies[1].worldPoint(anchorB), 0.0, 0};
   checkConstraint(ContactConstraint<D>("contact", point, bodies[0], bodies[1], 0.5, 0.0), bodies);
+  // A grab: from a static helper body at the origin (its anchor is the target) to B.
+  std::vector<Body<D>> withHelper = bodies;
+  withHelper.emplace_back().makeStatic();
+  checkConstraint(MouseConstraint<D>("grab", 2, 1, random.vec(2.0), anchorB, 50.0, SpringStiffness{5.0, 0.7, 0.0, 0.0}),
+                  withHelper);
 }
 
 // The 2D weld's angular row is exact at any error, not only at C = 0.

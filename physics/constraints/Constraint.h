@@ -75,6 +75,12 @@ class Constraint {
   bool collideConnected() const { return collideConnected_; }
   void setCollideConnected(bool collide) { collideConnected_ = collide; }
 
+  // A constraint that stands for the user's hand (a mouse grab, Grab.h), made and unmade
+  // as the user acts: not part of a world's saved state (WorldState.h), and a restored
+  // state has none (World::restoreState removes it, as the state was saved without it).
+  bool userInput() const { return userInput_; }
+  void setUserInput(bool userInput) { userInput_ = userInput; }
+
   // lambda of each row at the end of the last substep, for warm starting the next one.
   std::array<double, maxRows>& accumulatedImpulse() { return accumulatedImpulse_; }
   const std::array<double, maxRows>& accumulatedImpulse() const { return accumulatedImpulse_; }
@@ -115,6 +121,7 @@ class Constraint {
   Vec anchorA_;
   Vec anchorB_;
   bool collideConnected_ = false;
+  bool userInput_ = false;
   std::array<double, maxRows> accumulatedImpulse_{};
   std::array<double, maxRows> lastStepImpulse_{};
 };

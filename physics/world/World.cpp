@@ -54,9 +54,49 @@ Constraint<D>& World<D>::addConstraint(std::unique_ptr<Constraint<D>> constraint
   // The rows of the step under way were laid out for the constraints it started with.
   if (!atStepStart()) throw std::logic_error("constraints can only be added between steps");
   if (!constraint->collideConnected()) joinedPairs_.insert(bodyPairKey(constraint->bodyA(), constraint->bodyB()));
+  const int count = constraint->rowCount();
+  // The last substep's rows (once there are any) stay readable between steps (the
+  // drawing, the solver panel): blank rows for the newcomer, between the other
+  // constraints' and the contacts'.
+  if (!rows_.empty() && rows_.size() >= size_t(jointRows_)) {
+    Row<D> blank;
+    blank.bodyA = constraint->bodyA();
+    blank.bodyB = constraint->bodyB();
+    rows_.insert(rows_.begin() + jointRows_, size_t(count), blank);
+  }
+  rowOffsets_.push_back(jointRows_);
+  jointRows_ += count;
   constraints_.push_back(std::move(constraint));
   rowsLaidOut_ = false;
   return *constraints_.back();
+}
+
+template <int D>
+void World<D>::removeConstraint(const Constraint<D>& constraint) {
+  if (!atStepStart()) throw std::logic_error("constraints can only be removed between steps");
+  const auto found = std::find_if(constraints_.begin(), constraints_.end(),
+                                  [&](const auto& held) { return held.get() == &constraint; });
+  if (found == constraints_.end()) throw std::invalid_argument("the constraint '" + constraint.name() + "' is not this world's");
+  const size_t index = size_t(found - constraints_.begin());
+  const int first = rowOffsets_[index];
+  const int count = constraint.rowCount();
+  if (!rows_.empty() && rows_.size() >= size_t(jointRows_)) rows_.erase(rows_.begin() + first, rows_.begin() + first + count);
+  constraints_.erase(found);
+  rowOffsets_.erase(rowOffsets_.begin() + long(index));
+  for (size_t i = index; i < rowOffsets_.size(); ++i) rowOffsets_[i] -= count;
+  jointRows_ -= count;
+  joinAgain();
+  rowsLaidOut_ = false;
+}
+
+// The pairs of bodies the constraints keep from colliding, from the constraints as they
+// are now (two constraints may join the same pair).
+template <int D>
+void World<D>::joinAgain() {
+  joinedPairs_.clear();
+  for (const auto& constraint : constraints_) {
+    if (!constraint->collideConnected()) joinedPairs_.insert(bodyPairKey(constraint->bodyA(), constraint->bodyB()));
+  }
 }
 
 template <int D>
@@ -397,6 +437,7 @@ WorldState<D> World<D>::saveState() const {
     state.bodies.push_back({b.position, b.linearVelocity, b.force, b.rotation, b.angularVelocity, b.torque});
   }
   for (const auto& constraint : constraints_) {
+    if (constraint->userInput()) continue;  // the user's hand, not the world's
     ConstraintState saved{constraint->accumulatedImpulse(), constraint->lastStepImpulse(), {}};
     constraint->saveOwnState(saved.own);
     state.constraints.push_back(std::move(saved));
@@ -421,13 +462,18 @@ void World<D>::restoreState(const WorldState<D>& state) {
                                   std::to_string(here) + " (a state from another scene?)");
     }
   };
+  const auto inputs = std::count_if(constraints_.begin(), constraints_.end(), [](const auto& c) { return c->userInput(); });
   mismatch("bodies", state.bodies.size(), bodies_.size());
-  mismatch("constraints", state.constraints.size(), constraints_.size());
+  mismatch("constraints", state.constraints.size(), constraints_.size() - size_t(inputs));
   mismatch("controllers", state.controllers.size(), controllers_.size());
   for (const ContactState<D>& c : state.contacts) {
     if (c.bodyA < 0 || c.bodyB < 0 || size_t(c.bodyA) >= bodies_.size() || size_t(c.bodyB) >= bodies_.size()) {
       throw std::invalid_argument("the state has a contact between bodies this world does not have");
     }
+  }
+  // The state was saved without the user's input: let go of it (the last first).
+  for (size_t i = constraints_.size(); i-- > 0;) {
+    if (constraints_[i]->userInput()) removeConstraint(*constraints_[i]);
   }
   for (size_t i = 0; i < constraints_.size(); ++i) constraints_[i]->restoreOwnState(state.constraints[i].own);
   solver_->restoreState(state.solver);

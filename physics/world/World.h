@@ -49,8 +49,23 @@ class World {
 
   // Returns the new body's index.
   int addBody(Body<D> body);
-  // Between steps only (throws std::logic_error inside a step).
+  // Between steps only (throws std::logic_error inside a step). Its rows follow the
+  // other constraints' (before the contacts'); until the next step builds them, rows()
+  // holds blank ones for it (lambda 0).
   Constraint<D>& addConstraint(std::unique_ptr<Constraint<D>> constraint);
+  // Between steps only (throws std::logic_error inside a step, std::invalid_argument for
+  // a constraint that is not this world's); the constraint is destroyed. Its rows leave
+  // rows(); every other row keeps its place relative to the rest and its values, and
+  // every other constraint its warm-start impulses, so the next step goes on as if it had
+  // never been there. The bodies it joined collide again unless another constraint still
+  // joins them. What a caller holding constraint indices must do:
+  //   - indices past the removed one (a highlight, the solver panel's selection, a
+  //     rowOffset) move down by one: shift or drop them;
+  //   - a TraceLineSink (run --trace, Python's trace) names the rows when it is made:
+  //     make it again (the solver lab names them again at the next step by itself);
+  //   - pointers to the other constraints stay valid (each is held by pointer), but a
+  //     constraint a controller holds (the ninja rope's rope) must not be removed.
+  void removeConstraint(const Constraint<D>& constraint);
 
   std::span<Body<D>> bodies() { return bodies_; }
   std::span<const Body<D>> bodies() const { return bodies_; }
@@ -105,12 +120,16 @@ class World {
   // saved from a world of the same scene and throws std::invalid_argument when it does
   // not fit (other bodies, constraints, controllers or solver); the world then steps on
   // exactly as the one it was saved from.
+  // Constraints of the user's input (Constraint::userInput: a mouse grab) are not part
+  // of a state: saveState leaves them out, and restoreState removes the ones the world
+  // has (after checking the state fits), so the world is the one saved, without a grab.
   WorldState<D> saveState() const;
   void restoreState(const WorldState<D>& state);
 
  private:
   void applyPendingSettings();
   void layOutRows();
+  void joinAgain();
   void integrateVelocities(double h);
   void buildRows(double h);
   void integratePositions(double h);
@@ -132,7 +151,7 @@ class World {
   std::unordered_set<std::uint64_t> joinedPairs_;  // bodies a constraint keeps apart
   ContactFinder<D> contactFinder_;
   std::vector<ContactPoint<D>> contactPoints_;
-  std::vector<int> rowOffsets_;
+  std::vector<int> rowOffsets_;  // kept in step with constraints_ as they come and go
   int jointRows_ = 0;  // rows of constraints_; the contacts' rows come after
   TraceSink* traceSink_ = nullptr;
   // With a trace sink: the exact solution of each substep's rows, for exact_lambda.

@@ -16,6 +16,7 @@ add_library(tether_physics
   collision/ContactFinder.cpp
   collision/RayCast.cpp
   collision/SegmentChain.cpp
+  demos/Grab.cpp
   demos/NinjaRope.cpp
   terrain/MarchingSquares.cpp
   terrain/OutlineSimplify.cpp

@@ -31,6 +31,7 @@ tether_test_suite(physics_tests
   physics/NinjaRopeTest.cpp
   physics/MarchingSquaresTest.cpp
   physics/TerrainTest.cpp
+  physics/GrabTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

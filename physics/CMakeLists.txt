@@ -22,6 +22,7 @@ add_library(tether_physics
   terrain/OutlineSimplify.cpp
   terrain/Terrain.cpp
   world/World.cpp
+  world/WorldHistory.cpp
   world/Measures.cpp
 )
 target_include_directories(tether_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

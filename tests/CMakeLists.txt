@@ -32,6 +32,7 @@ tether_test_suite(physics_tests
   physics/MarchingSquaresTest.cpp
   physics/TerrainTest.cpp
   physics/GrabTest.cpp
+  physics/HistoryTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.

@@ -55,6 +55,12 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtes
 add_dependencies(cli_tests sandbox)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
+# The sandbox's parts without a window: what its writers make of a world (trace, state).
+add_executable(sandbox_tests sandbox/GrabOutputTest.cpp)
+target_include_directories(sandbox_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sandbox_tests PRIVATE tether_sandbox GTest::gtest_main tether_warnings)
+gtest_discover_tests(sandbox_tests DISCOVERY_TIMEOUT 60)
+
 # Rendering: golden images, blank frames, the window path against the off-screen path.
 add_executable(render_tests render/RenderTest.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

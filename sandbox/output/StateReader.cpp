@@ -92,14 +92,18 @@ WorldState<D> readState(JsonFields& resume, const World<D>& world) {
     b.rejectUnknownFields();
     state.bodies.push_back(s);
   }
+  // The constraints a state holds: not the user's input (a grab, WorldState.h).
+  std::vector<const Constraint<D>*> saved;
+  for (const auto& constraint : world.constraints()) {
+    if (!constraint->userInput()) saved.push_back(constraint.get());
+  }
   const json& constraints = resume.require("constraints", "an array of constraints");
-  if (!constraints.is_array() || constraints.size() != world.constraints().size()) {
-    resume.fail("constraints", "expected " + std::to_string(world.constraints().size()) +
-                                   " constraints, as many as the scene has");
+  if (!constraints.is_array() || constraints.size() != saved.size()) {
+    resume.fail("constraints", "expected " + std::to_string(saved.size()) + " constraints, as many as the scene has");
   }
   for (size_t i = 0; i < constraints.size(); ++i) {
     JsonFields c(constraints[i], resume.file(), resume.fieldPath("constraints[" + std::to_string(i) + "]"));
-    const size_t rows = size_t(world.constraints()[i]->rowCount());
+    const size_t rows = size_t(saved[i]->rowCount());
     ConstraintState s;
     s.warmStart = readRows(c, "warm_start", rows);
     s.lastStep = readRows(c, "last_step", rows);

@@ -68,9 +68,11 @@ ordered_json resumeJson(const World<D>& world) {
   }
   resume["bodies"] = std::move(bodies);
   ordered_json constraints = ordered_json::array();
-  for (size_t i = 0; i < state.constraints.size(); ++i) {
-    const ConstraintState& c = state.constraints[i];
-    const int rows = world.constraints()[i]->rowCount();
+  size_t saved = 0;
+  for (const auto& constraint : world.constraints()) {
+    if (constraint->userInput()) continue;  // a grab: not part of the state
+    const ConstraintState& c = state.constraints[saved++];
+    const int rows = constraint->rowCount();
     constraints.push_back({{"warm_start", rowsJson(c.warmStart, rows)}, {"last_step", rowsJson(c.lastStep, rows)}, {"own", numbers(c.own)}});
   }
   resume["constraints"] = std::move(constraints);

@@ -8,7 +8,10 @@
 //
 // What does not change as a world runs (shapes, masses, which constraints join what,
 // the settings) is the scene's, and is not here: a state is restored into a world loaded
-// from the same scene.
+// from the same scene. Nor is the user's input (a mouse grab, Constraint::userInput):
+// a state holds the constraints that are not input, in the world's order, and restoring
+// it lets go of a grab (World::restoreState). A history of states keeps the settings
+// beside them (WorldHistory.h).
 
 #include <array>
 #include <vector>
@@ -49,7 +52,7 @@ struct WorldState {
   double timeBase = 0.0;  // time() = timeBase + (stepCount - stepsAtTimeBase) dt
   long stepsAtTimeBase = 0;
   std::vector<BodyState<D>> bodies;
-  std::vector<ConstraintState> constraints;
+  std::vector<ConstraintState> constraints;  // the world's, but for its user input
   std::vector<ContactState<D>> contacts;
   std::vector<OwnState> controllers;
   OwnState solver;

@@ -122,8 +122,10 @@ void replaysBitIdentically(const std::string& id, long steps) {
   history.restore(other, steps / 2);
   for (long s = steps / 2; s < steps; ++s) other.step();
   EXPECT_EQ(stateDifference(other.saveState(), original), "") << id << ": a fresh world from step " << steps / 2;
-  std::printf("history: %s, %ld steps kept in %zu bytes (%zu per step); replays from steps 0 to %ld bit-identical\n",
-              id.c_str(), steps + 1, history.bytes(), history.bytes() / history.size(), steps - 1);
+  std::printf("history: %s, %ld steps kept in %zu bytes (%zu per step); replays to step %ld from steps %ld, %ld, %ld, "
+              "1 and 0 (and into a fresh world from %ld) bit-identical\n",
+              id.c_str(), steps + 1, history.bytes(), history.bytes() / history.size(), steps, steps - 1, 2 * steps / 3,
+              steps / 3, steps / 2);
 }
 
 TEST(History, ReplayIsBitIdenticalWithContacts) { replaysBitIdentically<3>("newtons_cradle", 240); }

@@ -85,14 +85,14 @@ void World<D>::removeConstraint(const Constraint<D>& constraint) {
   rowOffsets_.erase(rowOffsets_.begin() + long(index));
   for (size_t i = index; i < rowOffsets_.size(); ++i) rowOffsets_[i] -= count;
   jointRows_ -= count;
-  joinAgain();
+  rebuildJoinedPairs();
   rowsLaidOut_ = false;
 }
 
 // The pairs of bodies the constraints keep from colliding, from the constraints as they
 // are now (two constraints may join the same pair).
 template <int D>
-void World<D>::joinAgain() {
+void World<D>::rebuildJoinedPairs() {
   joinedPairs_.clear();
   for (const auto& constraint : constraints_) {
     if (!constraint->collideConnected()) joinedPairs_.insert(bodyPairKey(constraint->bodyA(), constraint->bodyB()));

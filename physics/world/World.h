@@ -129,7 +129,7 @@ class World {
  private:
   void applyPendingSettings();
   void layOutRows();
-  void joinAgain();
+  void rebuildJoinedPairs();
   void integrateVelocities(double h);
   void buildRows(double h);
   void integratePositions(double h);

@@ -16,11 +16,13 @@ add_library(tether_physics
   collision/ContactFinder.cpp
   collision/RayCast.cpp
   collision/SegmentChain.cpp
+  demos/Grab.cpp
   demos/NinjaRope.cpp
   terrain/MarchingSquares.cpp
   terrain/OutlineSimplify.cpp
   terrain/Terrain.cpp
   world/World.cpp
+  world/WorldHistory.cpp
   world/Measures.cpp
 )
 target_include_directories(tether_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

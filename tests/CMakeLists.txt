@@ -31,6 +31,8 @@ tether_test_suite(physics_tests
   physics/NinjaRopeTest.cpp
   physics/MarchingSquaresTest.cpp
   physics/TerrainTest.cpp
+  physics/GrabTest.cpp
+  physics/HistoryTest.cpp
 )
 
 # Scene files: what loads, and the message for everything that must not.
@@ -52,6 +54,12 @@ target_compile_definitions(cli_tests PRIVATE
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main tether_warnings)
 add_dependencies(cli_tests sandbox)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# The sandbox's parts without a window: what its writers make of a world (trace, state).
+add_executable(sandbox_tests sandbox/GrabOutputTest.cpp)
+target_include_directories(sandbox_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sandbox_tests PRIVATE tether_sandbox GTest::gtest_main tether_warnings)
+gtest_discover_tests(sandbox_tests DISCOVERY_TIMEOUT 60)
 
 # Rendering: golden images, blank frames, the window path against the off-screen path.
 add_executable(render_tests render/RenderTest.cpp render/WindowLayoutTest.cpp render/WindowTest.cpp)

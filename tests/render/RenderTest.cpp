@@ -102,7 +102,7 @@ TEST(GoldenImage, SolverPanel) {
 
 // The demos as the README shows them: the ninja rope mid-swing, wrapped round the
 // girder's corner (step 147, t = 2.45 s, replayed from its timeline; the worm drawn as a
-// worm, the rope braided), and the loaded bridge with its crate resting in the planks' V
+// worm, the rope braided), and the crate bridge with its crate resting in the planks' V
 // (step 180, t = 3 s).
 Snapshot demoFrame(const std::string& scene, long step) {
   return snapshotOf(scene, {"--step", std::to_string(step), "--size", "960x540", "--overlay"});
@@ -110,7 +110,7 @@ Snapshot demoFrame(const std::string& scene, long step) {
 
 TEST(GoldenImage, NinjaRopeMidSwing) { expectMatchesGolden(demoFrame("ninja_rope", 147), "ninja_rope_mid_swing"); }
 
-TEST(GoldenImage, LoadedBridge) { expectMatchesGolden(demoFrame("crate_bridge", 180), "loaded_bridge"); }
+TEST(GoldenImage, CrateBridge) { expectMatchesGolden(demoFrame("crate_bridge", 180), "crate_bridge"); }
 
 // The ninja rope on terrain mid-swing: the level traced from its PNG, the rope wrapped
 // round the floating rock's corner (step 165, t = 2.75 s, replayed from its timeline).

@@ -52,6 +52,7 @@ target_link_libraries(tether_scene_images PUBLIC tether_scene tether_image PRIVA
 # knows nothing of physics.
 add_library(tether_render STATIC
   render/Camera.cpp
+  render/FrameLayout.cpp
   render/FrameTarget.cpp
   render/GlLoader.cpp
   render/ImGuiLayer.cpp
@@ -87,10 +88,12 @@ add_library(tether_sandbox STATIC
   commands/SolverComparison.cpp
   commands/Spelling.cpp
   commands/ViewCommand.cpp
+  drawing/ConstraintKinds.cpp
   drawing/FrameOptions.cpp
   drawing/FrameView.cpp
   drawing/OffscreenFrames.cpp
   drawing/SceneDrawing.cpp
+  drawing/SolverTiles.cpp
   output/FrameRecorder.cpp
   output/MetricsWriter.cpp
   output/OutputFile.cpp

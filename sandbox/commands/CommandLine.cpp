@@ -104,6 +104,25 @@ void rejectExtras(const CLI::App& command) {
         command.get_name() + " --help`)");
 }
 
+// --compare a,b,c or all: solver names, each checked.
+std::vector<std::string> checkedSolverList(const std::string& text) {
+  std::vector<std::string> solvers = text == "all" ? availableSolvers() : parseNameList(text, "--compare");
+  for (const std::string& solver : solvers) {
+    SimulationOptions check;
+    check.solver = solver;
+    checkSimulationOptions(check);
+  }
+  return solvers;
+}
+
+// Tiles side by side: two to four of them.
+void checkTileCount(const std::vector<std::string>& solvers) {
+  if (solvers.size() < 2 || solvers.size() > 4) {
+    usage("--compare: a tiled frame shows two to four solvers side by side, got " + std::to_string(solvers.size()) +
+          " (the table, without --frames or --video, takes any number)");
+  }
+}
+
 }  // namespace
 
 std::string commandLineText(int argc, const char* const* argv) {
@@ -139,8 +158,10 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
   auto* every = runCommand->add_option("--every", run.frames.every, "With --frames/--video: a frame every N steps (default 1)");
   auto* video = runCommand->add_option("--video", run.frames.video, "Write a video, .mp4 or .gif (needs ffmpeg)");
   const std::vector<CLI::Option*> runLookOptions = addLook(*runCommand, runLook);
-  auto* compareOption =
-      runCommand->add_option("--compare", compare, "Run under each of these solvers (a,b,c or all) and print a table");
+  auto* compareOption = runCommand->add_option(
+      "--compare", compare,
+      "Run under each of these solvers (a,b,c or all) and print a table; with --frames or --video, 2 to 4 of them "
+      "side by side in tiled frames");
   auto* resume = runCommand->add_option("--resume", run.resume, "Continue from this state file (written by --state-out)");
   runCommand->add_flag("--allow-long-run", run.allowLongRun, "Run even when the run would take many minutes");
 
@@ -157,6 +178,9 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
       ->needs(step);
   addSimulation(*snapshotCommand, snapshotSimulation, false);
   addLook(*snapshotCommand, snapshotLook);
+  std::string snapshotCompare;
+  auto* snapshotCompareOption = snapshotCommand->add_option(
+      "--compare", snapshotCompare, "The scene under 2 to 4 solvers (a,b,c) side by side, in tiles stepped together");
   snapshotCommand->add_flag("--allow-long-run", snapshot.allowLongRun, "Simulate even when it would take many minutes");
 
   // view
@@ -254,16 +278,12 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
             "`sandbox snapshot SCENE --step N --iteration K --overlay solver` and `sandbox view`");
     }
     if (compareOption->count() > 0) {
-      if (stateOut->count() || metrics->count() || traceOption->count() || anyFrames || resume->count()) {
-        usage("--compare prints a table only: run one solver at a time for --state-out, --metrics, --trace, "
-              "--frames, --video or --resume");
+      if (stateOut->count() || metrics->count() || traceOption->count() || resume->count()) {
+        usage("--compare prints a table, or with --frames or --video draws tiled frames: run one solver at a time "
+              "for --state-out, --metrics, --trace or --resume");
       }
-      run.compare = compare == "all" ? availableSolvers() : parseNameList(compare, "--compare");
-      for (const std::string& solver : run.compare) {
-        SimulationOptions check;
-        check.solver = solver;
-        checkSimulationOptions(check);
-      }
+      run.compare = checkedSolverList(compare);
+      if (anyFrames) checkTileCount(run.compare);
     }
     return run;
   }
@@ -280,6 +300,12 @@ CommandPlan parseCommandLine(int argc, const char* const* argv) {
       usage("--iteration: expected --step N >= 1 and --iteration K >= 1 (iterations count from 1)");
     }
     snapshot.look = checkedFrameSettings(snapshotLook, 1280, 720);
+    if (snapshotCompareOption->count() > 0) {
+      snapshot.compare = checkedSolverList(snapshotCompare);
+      checkTileCount(snapshot.compare);
+      if (snapshot.iteration) usage("--iteration: a tiled frame shows whole steps; stop inside a step with one solver");
+      if (snapshot.look.solverPanel) usage("--overlay solver: the solver panel shows one solver; tiles have the text overlay");
+    }
     return snapshot;
   }
 

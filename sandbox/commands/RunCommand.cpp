@@ -14,7 +14,9 @@
 #include "sandbox/output/OutputFile.h"
 #include "sandbox/commands/Progress.h"
 #include "sandbox/commands/SceneCatalog.h"
+#include "sandbox/drawing/OffscreenFrames.h"
 #include "sandbox/drawing/SceneDrawing.h"
+#include "sandbox/drawing/SolverTiles.h"
 #include "sandbox/commands/SolverComparison.h"
 #include "sandbox/output/StateReader.h"
 #include "sandbox/output/StateWriter.h"
@@ -99,17 +101,24 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunPlan& plan) {
   }
 
   std::unique_ptr<FrameRecorder> recorder;
+  std::unique_ptr<OffscreenFrames> frames;
   FrameSettings look = plan.look;
   FrameView view;
   if (!plan.frames.folder.empty() || !plan.frames.video.empty()) {
     look.draw.sceneName = info.name;
     look.draw.highlightConstraint = highlightedConstraint(look, world);
+    frames = std::make_unique<OffscreenFrames>(look);
     recorder = std::make_unique<FrameRecorder>(plan.frames, look, steps, world.settings().dt);
-    view = frameView(info.camera, boundsOverRun(plan.scene, plan.simulation, steps, plan.frames.every, look.draw), D,
-                     look.width, look.height);
+    // One camera and one colour scale for every frame of the run.
+    const RunPicture picture =
+        pictureOfRun(plan.scene, plan.simulation, steps, plan.frames.every, world, info, look.draw, look.width, look.height);
+    look.draw = picture.draw;
+    view = picture.view;
   }
   auto recordFrame = [&] {
-    if (recorder && recorder->wantsFrame(world.stepCount())) recorder->record(buildDrawList(world, look.draw), view);
+    if (recorder && recorder->wantsFrame(world.stepCount())) {
+      recorder->record(frames->render(buildDrawList(world, look.draw), view));
+    }
   };
 
   if (metrics) {
@@ -159,10 +168,35 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunPlan& plan) {
   return exitOk;
 }
 
+// --compare with --frames/--video: the scene under each solver, stepped together, in
+// tiles of every frame.
+int runTiles(const RunPlan& plan) {
+  SolverTiles tiles(plan.scene, plan.simulation, plan.compare, plan.look);
+  const long steps = stepsToRun(plan.simulation, tiles.info(), tiles.dt());
+  if (!plan.allowLongRun) tiles.checkWork(steps, "--allow-long-run");
+  FrameRecorder recorder(plan.frames, plan.look, steps, tiles.dt());
+  tiles.frameRuns(steps, plan.frames.every);
+  recorder.record(tiles.render());
+  Progress progress("run", steps, 2.0);
+  for (long i = 0; i < steps; ++i) {
+    tiles.step();
+    if (recorder.wantsFrame(tiles.stepCount())) recorder.record(tiles.render());
+    if ((i & 255) == 255) progress.show(i + 1);
+  }
+  recorder.finish();
+  recorder.commit();
+  std::string solvers;
+  for (const std::string& solver : plan.compare) solvers += (solvers.empty() ? "" : ", ") + solver;
+  std::cout << tiles.info().name << ": " << steps << " steps of " << formatNumber(tiles.dt()) << " s under " << solvers
+            << ", side by side\n";
+  return exitOk;
+}
+
 }  // namespace
 
 int runCommand(const RunPlan& plan) {
   checkDistinctOutputs(plan);
+  if (!plan.compare.empty() && (!plan.frames.folder.empty() || !plan.frames.video.empty())) return runTiles(plan);
   if (!plan.compare.empty()) {
     const Scene scene = loadSceneWithOptions(plan.scene, plan.simulation);
     std::cout << comparisonTable(scene.info.name, compareSolvers(plan.scene, plan.simulation, plan.compare));

@@ -1,6 +1,7 @@
 #pragma once
 // `sandbox run SCENE [options]`: simulate headless; write state, metrics, trace, frames,
-// video, all together at the end (or none of them), or compare solvers in a table.
+// video, all together at the end (or none of them), or compare solvers: in a table, or
+// with --frames/--video side by side in tiled frames (SolverTiles).
 
 #include <optional>
 #include <string>
@@ -27,7 +28,7 @@ struct RunPlan {
   std::optional<TracePlan> trace;
   FrameOutputs frames;  // PNG folder and/or video; both empty: no frames
   FrameSettings look;   // how the frames look
-  std::vector<std::string> compare;  // solvers to compare (then no outputs)
+  std::vector<std::string> compare;  // solvers to compare: a table, or with frames (2 to 4) tiled frames
   std::string resume;   // a state file to continue from
   bool allowLongRun = false;
 };

@@ -8,18 +8,47 @@
 #include "sandbox/output/NumberFormat.h"
 #include "sandbox/output/OutputFile.h"
 #include "sandbox/drawing/OffscreenFrames.h"
+#include "sandbox/drawing/SolverTiles.h"
 #include "sandbox/panels/SolverLab.h"
 #include "sandbox/panels/SolverPanel.h"
 
 namespace tether::sandbox {
 
-Snapshot takeSnapshot(const SnapshotPlan& o) {
-  Scene scene = loadSceneWithOptions(o.scene, o.simulation);
-  FrameSettings settings = o.look;
-  settings.draw.sceneName = scene.info.name;
+namespace {
+
+// The moment the plan asks for, without a scene's duration: --step N, else --time T (default 0).
+SimulationOptions momentOf(const SnapshotPlan& o) {
   SimulationOptions duration = o.simulation;
   duration.steps = o.step;
   duration.time = o.step ? std::nullopt : std::optional<double>(o.time.value_or(0.0));
+  return duration;
+}
+
+// --compare: the scene under each solver, stepped together to the moment, in tiles.
+Snapshot takeTiledSnapshot(const SnapshotPlan& o) {
+  SolverTiles tiles(o.scene, o.simulation, o.compare, o.look);
+  const long steps = stepsToRun(momentOf(o), tiles.info(), tiles.dt());
+  if (!o.allowLongRun) tiles.checkWork(steps, "--allow-long-run");
+  // Framed like the tiles of the scene's video: on the whole runs.
+  tiles.frameRuns(framingSteps(o.simulation, tiles.info(), tiles.dt(), steps), 1);
+  for (long i = 0; i < steps; ++i) tiles.step();
+  Snapshot snapshot;
+  snapshot.image = tiles.render();
+  snapshot.sceneName = tiles.info().name;
+  snapshot.time = tiles.time();
+  snapshot.step = tiles.stepCount();
+  snapshot.renderer = tiles.rendererDescription();
+  return snapshot;
+}
+
+}  // namespace
+
+Snapshot takeSnapshot(const SnapshotPlan& o) {
+  if (!o.compare.empty()) return takeTiledSnapshot(o);
+  Scene scene = loadSceneWithOptions(o.scene, o.simulation);
+  FrameSettings settings = o.look;
+  settings.draw.sceneName = scene.info.name;
+  const SimulationOptions duration = momentOf(o);
   return std::visit(
       [&](auto& world) {
         settings.draw.highlightConstraint = highlightedConstraint(settings, world);
@@ -49,12 +78,13 @@ template <int D>
 Snapshot renderWorld(const World<D>& world, const SolverLab& lab, const FrameSettings& settings,
                      const std::string& sceneArgument, const SimulationOptions& simulation, const SceneInfo& info) {
   OffscreenFrames frames(settings);
-  const render::DrawList list = buildDrawList(world, settings.draw);
-  // Framed like the scene's video and its window: on the whole run.
+  // Framed like the scene's video and its window, on the whole run, and coloured on the
+  // run's scale.
   const long stepsShown = world.atStepStart() ? world.stepCount() : world.stepCount() + 1;
-  const long framing = framingSteps(simulation, info, world.settings().dt, stepsShown);
-  const FrameView view = frameView(info.camera, boundsOverRun(sceneArgument, simulation, framing, 1, settings.draw),
-                                   list.dimension, settings.width, settings.height);
+  const RunPicture picture = pictureOfRun(sceneArgument, simulation, framingSteps(simulation, info, world.settings().dt, stepsShown),
+                                          1, world, info, settings.draw, settings.width, settings.height);
+  const render::DrawList list = buildDrawList(world, picture.draw);
+  const FrameView& view = picture.view;
   Snapshot snapshot;
   if (settings.solverPanel) {
     SolverPanelState panel;

@@ -1,10 +1,12 @@
 #pragma once
 // `sandbox snapshot SCENE --out F.png [--time T | --step N [--iteration K]] [--size WxH]
-// [--overlay [solver]]`: simulate to a moment (between steps, or inside step N after its
-// K-th solver iteration) and render that frame off-screen, with the solver panel if asked.
+// [--overlay [solver]] [--compare a,b]`: simulate to a moment (between steps, or inside
+// step N after its K-th solver iteration) and render that frame off-screen, with the
+// solver panel if asked; or the scene under two to four solvers in tiles (SolverTiles).
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sandbox/drawing/FrameOptions.h"
 #include "sandbox/panels/SolverLab.h"
@@ -22,6 +24,7 @@ struct SnapshotPlan {
   std::optional<int> iteration;  // with step N >= 1: stop inside step N after this iteration
   SimulationOptions simulation;
   FrameSettings look;
+  std::vector<std::string> compare;  // 2 to 4 solvers: a tiled frame of the scene under each
   bool allowLongRun = false;
 };
 

@@ -192,11 +192,19 @@ class ViewSession {
       const Eigen::AlignedBox3f bounds = std::visit(
           [&](auto& world) {
             const long steps = framingSteps(options_.simulation, scene_->info, world.settings().dt, 0);
-            if (world.stepCount() == 0) return boundsOverRun(sceneId_, currentSimulation(), steps, 1, controls_.draw);
+            if (world.stepCount() == 0) {
+              // The run's colour scales and legend too, as its snapshots and videos have them.
+              const RunFraming framing = frameRun(sceneId_, currentSimulation(), steps, 1, controls_.draw);
+              controls_.draw = framing.fixedFor(controls_.draw);
+              return framing.bounds;
+            }
             return buildDrawList(world, controls_.draw).bounds;  // "Frame" later: what is there now
           },
           scene_->world);
-      view_ = frameView(scene_->info.camera, bounds, scene_->info.dimension, width, height);
+      // Clear of the overlay's and the legend's strips, as off-screen frames are.
+      const render::DrawList list =
+          std::visit([&](auto& world) { return buildDrawList(world, controls_.draw); }, scene_->world);
+      view_ = frameView(scene_->info.camera, bounds, list, width, height);
     }
   }
 

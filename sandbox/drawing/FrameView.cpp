@@ -4,36 +4,105 @@
 
 namespace tether::sandbox {
 
+namespace {
+
+// The camera for a frame the size of the region, the scene file's settings applied.
+render::Camera hintedCamera(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, int dimension, float aspect) {
+  render::Camera camera = render::frameBounds(bounds, dimension, aspect);
+  if (hint.center) camera.target = hint.center->cast<float>();
+  if (hint.height) camera.orthoHeight = float(*hint.height);
+  if (hint.distance) camera.distance = float(*hint.distance);
+  if (hint.yawDegrees) camera.yawDegrees = float(*hint.yawDegrees);
+  if (hint.pitchDegrees) camera.pitchDegrees = float(*hint.pitchDegrees);
+  return camera;
+}
+
+}  // namespace
+
 FrameView frameView(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, int dimension, int width, int height) {
   FrameView view;
-  view.camera = render::frameBounds(bounds, dimension, float(width) / float(height));
+  view.camera = hintedCamera(hint, bounds, dimension, float(width) / float(height));
   view.grid = render::gridFor(bounds, dimension);
-  if (hint.center) view.camera.target = hint.center->cast<float>();
-  if (hint.height) view.camera.orthoHeight = float(*hint.height);
-  if (hint.distance) view.camera.distance = float(*hint.distance);
-  if (hint.yawDegrees) view.camera.yawDegrees = float(*hint.yawDegrees);
-  if (hint.pitchDegrees) view.camera.pitchDegrees = float(*hint.pitchDegrees);
   return view;
 }
 
-Eigen::AlignedBox3f boundsOverRun(const std::string& sceneArgument, const SimulationOptions& simulation, long steps,
-                                  long every, const DrawOptions& draw) {
+FrameView frameView(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, int dimension,
+                    const render::FrameLayout& layout) {
+  const render::PixelRect& region = layout.scene;
+  FrameView view;
+  view.camera = render::placeInRegion(hintedCamera(hint, bounds, dimension, region.width() / region.height()),
+                                      layout.width, layout.height, region);
+  view.grid = render::gridFor(bounds, dimension);
+  return view;
+}
+
+FrameView frameView(const CameraHint& hint, const Eigen::AlignedBox3f& bounds, const render::DrawList& list,
+                    int width, int height) {
+  return frameView(hint, bounds, list.dimension, render::layoutFrame(width, height, render::textNeedsOf(list)));
+}
+
+void RunFraming::extend(const RunFraming& other) {
+  bounds.extend(other.bounds);
+  largestError = std::max(largestError, other.largestError);
+  largestImpulse = std::max(largestImpulse, other.largestImpulse);
+  kinds |= other.kinds;
+}
+
+DrawOptions RunFraming::fixedFor(const DrawOptions& draw) const {
+  DrawOptions fixed = draw;
+  fixed.legendKinds = kinds;
+  fixed.errorScale = largestError;
+  fixed.impulseScale = largestImpulse;
+  return fixed;
+}
+
+RunFraming frameRun(const std::string& sceneArgument, const SimulationOptions& simulation, long steps, long every,
+                    const DrawOptions& draw) {
   Scene scene = loadSceneWithOptions(sceneArgument, simulation);
   return std::visit(
       [&](auto& world) {
-        Eigen::AlignedBox3f bounds = buildDrawList(world, draw).bounds;
+        RunFraming framing;
+        auto measure = [&] {
+          framing.largestError = std::max(framing.largestError, largestColourValue(world, ColourBy::Error));
+          framing.largestImpulse = std::max(framing.largestImpulse, largestColourValue(world, ColourBy::Impulse));
+          framing.kinds |= kindsIn(world);
+        };
+        framing.bounds = buildDrawList(world, draw).bounds;
+        measure();
         for (long i = 1; i <= steps; ++i) {
           throwIfInterrupted();
           world.step();
           if (!world.isFinite()) break;  // the real run reports it
+          measure();
           if (i % every == 0 || i == steps) {
             const Eigen::AlignedBox3f frame = buildDrawList(world, draw).bounds;
-            if (frame.min().allFinite() && frame.max().allFinite()) bounds.extend(frame);
+            if (frame.min().allFinite() && frame.max().allFinite()) framing.bounds.extend(frame);
           }
         }
-        return bounds;
+        return framing;
       },
       scene.world);
+}
+
+template <int D>
+RunPicture pictureOfRun(const std::string& scene, const SimulationOptions& simulation, long steps, long every,
+                        const World<D>& world, const SceneInfo& info, const DrawOptions& draw, int width, int height) {
+  RunPicture picture;
+  picture.framing = frameRun(scene, simulation, steps, every, draw);
+  picture.draw = picture.framing.fixedFor(draw);
+  picture.layout = render::layoutFrame(width, height, render::textNeedsOf(buildDrawList(world, picture.draw)));
+  picture.view = frameView(info.camera, picture.framing.bounds, D, picture.layout);
+  return picture;
+}
+
+template RunPicture pictureOfRun<2>(const std::string&, const SimulationOptions&, long, long, const World<2>&,
+                                    const SceneInfo&, const DrawOptions&, int, int);
+template RunPicture pictureOfRun<3>(const std::string&, const SimulationOptions&, long, long, const World<3>&,
+                                    const SceneInfo&, const DrawOptions&, int, int);
+
+Eigen::AlignedBox3f boundsOverRun(const std::string& sceneArgument, const SimulationOptions& simulation, long steps,
+                                  long every, const DrawOptions& draw) {
+  return frameRun(sceneArgument, simulation, steps, every, draw).bounds;
 }
 
 long framingSteps(const SimulationOptions& simulation, const SceneInfo& info, double dt, long atLeast) {

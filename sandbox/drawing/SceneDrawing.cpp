@@ -9,6 +9,7 @@
 #include "physics/demos/NinjaRope.h"
 #include "physics/terrain/Terrain.h"
 #include "physics/world/Measures.h"
+#include "sandbox/drawing/ConstraintKinds.h"
 #include "sandbox/render/ColourMap.h"
 #include "sandbox/render/DisplayNumber.h"
 
@@ -23,15 +24,10 @@ using render::Vec3;
 
 const Colour dynamicBodyColour{0.91f, 0.58f, 0.29f};
 const Colour staticBodyColour{0.42f, 0.47f, 0.53f};
-const Colour rodColour{0.55f, 0.58f, 0.62f};
-const Colour ropeColour{0.72f, 0.60f, 0.42f};
-const Colour pivotColour{0.80f, 0.18f, 0.20f};
 const Colour anchorColour{0.20f, 0.22f, 0.26f};
 const Colour labelColour{0.08f, 0.10f, 0.14f};
 const Colour highlightColour{0.93f, 0.10f, 0.75f};
 const Colour forceColour{0.85f, 0.08f, 0.10f};
-const Colour springColour{0.25f, 0.45f, 0.75f};
-const Colour contactColour{0.10f, 0.62f, 0.30f};
 // The Worms look: earth, grass on what faces up, a pink worm, a braided rope.
 const Colour earthColour{0.70f, 0.50f, 0.32f};
 const Colour grassColour{0.36f, 0.70f, 0.24f};
@@ -273,9 +269,10 @@ void addCoil(render::DrawList& list, const Vec3& a, const Vec3& b, float width, 
   }
 }
 
+// A constraint drawn in `colour`: its value's (|C|, |lambda|) or its kind's.
 template <int D>
 void addConstraint(render::DrawList& list, const World<D>& world, const Constraint<D>& constraint,
-                   const Scale& scale, const Colour& valueColour, bool coloured) {
+                   const Scale& scale, const Colour& colour) {
   const Body<D>& a = world.bodies()[size_t(constraint.bodyA())];
   const Body<D>& b = world.bodies()[size_t(constraint.bodyB())];
   Vec3 pa = toVec3(a.worldPoint(constraint.anchorA())), pb = toVec3(b.worldPoint(constraint.anchorB()));
@@ -285,15 +282,14 @@ void addConstraint(render::DrawList& list, const World<D>& world, const Constrai
   if (ropeConstraint && !ropeConstraint->attached()) return;  // a released ninja rope
   if (type == "orientation") return;                           // no points to draw
   if (type == "spring") {
-    addCoil(list, pa, pb, 3.0f * scale.rod, 0.5f * scale.rod, coloured ? valueColour : springColour);
+    addCoil(list, pa, pb, 3.0f * scale.rod, 0.5f * scale.rod, colour);
     for (const Vec3& anchor : {pa, pb}) list.spheres.push_back({anchor, 1.4f * scale.rod, anchorColour});
   } else if (type == "ball_socket" || type == "hinge" || type == "weld" || type == "prismatic") {
     if ((pb - pa).norm() > 0.5f * scale.rod) list.tubes.push_back({pa, pb, 0.5f * scale.rod, anchorColour, true});
-    list.spheres.push_back({pa, 1.8f * scale.rod, coloured ? valueColour : pivotColour});
+    list.spheres.push_back({pa, 1.8f * scale.rod, colour});
   } else {
     const bool rope = type == "rope";
     const float radius = rope ? 0.6f * scale.rod : scale.rod;
-    const Colour colour = coloured ? valueColour : (rope ? ropeColour : rodColour);
     const float spare = ropeConstraint ? float(ropeConstraint->maxLength()) - (pb - pa).norm() : 0.0f;
     if (ropeConstraint && spare > 0.5f * radius) {
       Vec3 down = toVec3(world.settings().gravity);
@@ -341,7 +337,7 @@ void addNinjaRope(render::DrawList& list, const World<2>& world, const NinjaRope
   } else {
     points.push_back(worm);
   }
-  addBraidedRope(list, points, radius, ropeColour, darkStrands);
+  addBraidedRope(list, points, radius, kindColour("rope"), darkStrands);
   for (size_t k = 1; k < pivots.size(); ++k) list.spheres.push_back({points[k], 1.3f * radius, ropeDarkColour});
   // The grapple: a ball and three claws spread about the way back along the rope.
   const Vec3 hook = points[0];
@@ -406,6 +402,7 @@ void addContacts(render::DrawList& list, const World<D>& world, const Scale& sca
     Vec3 p = toVec3(b.worldPoint(contact->anchorB()));
     if constexpr (D == 2) p.z() = scale.frontZ;
     const Vec3 n = toVec3(contact->normal());
+    const Colour contactColour = kindColour("contact");
     list.frontSpheres.push_back({p, 1.2f * scale.rod, contactColour});
     list.frontTubes.push_back({p, p + 5.0f * scale.rod * n, 0.4f * scale.rod, contactColour, false});
   }
@@ -416,6 +413,14 @@ double impulseMagnitude(const Constraint<D>& constraint) {
   double sum = 0.0;
   for (int i = 0; i < constraint.rowCount(); ++i) sum += constraint.lastStepImpulse()[size_t(i)] * constraint.lastStepImpulse()[size_t(i)];
   return std::sqrt(sum);
+}
+
+// What a constraint is coloured by: |C| or |lambda| of the last step.
+template <int D>
+double colourValue(const World<D>& world, const Constraint<D>& constraint, ColourBy colourBy) {
+  if (colourBy == ColourBy::Error) return constraint.positionError(world.bodies());
+  if (colourBy == ColourBy::Impulse) return impulseMagnitude(constraint);
+  return 0.0;
 }
 
 // The impulse the constraint's rows applied to body b in the substep last solved:
@@ -497,14 +502,18 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   addContacts(list, world, scale);
 
   const auto& constraints = world.constraints();
+  const bool byKind = options.colourBy == ColourBy::Type;
   std::vector<double> values(constraints.size(), 0.0);
   double largest = 0.0;
-  if (options.colourBy != ColourBy::Type) {
-    for (size_t i = 0; i < constraints.size(); ++i) {
-      values[i] = options.colourBy == ColourBy::Error ? constraints[i]->positionError(world.bodies())
-                                                      : impulseMagnitude(*constraints[i]);
-      if (std::isfinite(values[i])) largest = std::max(largest, values[i]);
-    }
+  if (byKind) {
+    list.legend.entries = legendEntries(options.legendKinds != 0 ? options.legendKinds : kindsIn(world));
+    list.legend.visible = !list.legend.entries.empty();
+    list.legend.title = "kinds";
+  } else {
+    for (size_t i = 0; i < constraints.size(); ++i) values[i] = colourValue(world, *constraints[i], options.colourBy);
+    // A run's scale when it is given, so colours mean the same in every frame of it.
+    const double runScale = options.colourBy == ColourBy::Error ? options.errorScale : options.impulseScale;
+    largest = runScale > 0.0 ? runScale : largestColourValue(world, options.colourBy);
     // Errors at round-off level should look like no error: the scale starts at 0.1 mm
     // (or 1e-4 rad), and at 1e-9 N s for impulses.
     largest = std::max(largest, options.colourBy == ColourBy::Error ? 1e-4 : 1e-9);
@@ -514,12 +523,13 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
     list.legend.maximum = float(largest);
   }
   for (size_t i = 0; i < constraints.size(); ++i) {
-    const float t = largest > 0.0 ? float(values[i] / largest) : 0.0f;
+    const float t = largest > 0.0 && std::isfinite(values[i]) ? float(values[i] / largest) : 0.0f;
+    const Colour colour = byKind ? kindColour(constraints[i]->typeName()) : render::colourMap(t);
     const bool highlighted = int(i) == options.highlightConstraint;
     if constexpr (D == 2) {
       // The ninja rope is drawn as a rope (and when selected, its row on top as any other).
       if (ninjaRope && constraints[i].get() == &ninjaRope->rope()) {
-        addNinjaRope(list, world, *ninjaRope, scale, options.colourBy != ColourBy::Type ? render::colourMap(t) : ropeDarkColour);
+        addNinjaRope(list, world, *ninjaRope, scale, byKind ? ropeDarkColour : colour);
         if (!highlighted) continue;
       }
     }
@@ -527,12 +537,12 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
     if (highlighted) drawScale.rod *= 1.8f;
     if (highlighted) {
       render::DrawList front;
-      addConstraint(front, world, *constraints[i], drawScale, highlightColour, true);
+      addConstraint(front, world, *constraints[i], drawScale, highlightColour);
       list.frontTubes.insert(list.frontTubes.end(), front.tubes.begin(), front.tubes.end());
       list.frontSpheres.insert(list.frontSpheres.end(), front.spheres.begin(), front.spheres.end());
       list.bounds.extend(front.bounds);
     } else {
-      addConstraint(list, world, *constraints[i], drawScale, render::colourMap(t), options.colourBy != ColourBy::Type);
+      addConstraint(list, world, *constraints[i], drawScale, colour);
     }
   }
   if (options.highlightConstraint >= 0 && size_t(options.highlightConstraint) < constraints.size()) {
@@ -568,6 +578,17 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
   return list;
 }
 
+template <int D>
+double largestColourValue(const World<D>& world, ColourBy colourBy) {
+  double largest = 0.0;
+  if (colourBy == ColourBy::Type) return largest;
+  for (const auto& constraint : world.constraints()) {
+    const double value = colourValue(world, *constraint, colourBy);
+    if (std::isfinite(value)) largest = std::max(largest, value);
+  }
+  return largest;
+}
+
 bool parseColourBy(const std::string& text, ColourBy& colourBy) {
   if (text == "type") colourBy = ColourBy::Type;
   else if (text == "error") colourBy = ColourBy::Error;
@@ -576,6 +597,8 @@ bool parseColourBy(const std::string& text, ColourBy& colourBy) {
   return true;
 }
 
+template double largestColourValue<2>(const World<2>&, ColourBy);
+template double largestColourValue<3>(const World<3>&, ColourBy);
 template render::DrawList buildDrawList<2>(const World<2>&, const DrawOptions&);
 template render::DrawList buildDrawList<3>(const World<3>&, const DrawOptions&);
 

@@ -5,6 +5,7 @@
 // small spheres. Constraints are coloured by their error |C| or by |lambda|, with a
 // legend, or by their type.
 
+#include <cstdint>
 #include <string>
 
 #include "physics/world/World.h"
@@ -21,10 +22,21 @@ struct DrawOptions {
   bool overlay = false;           // scene name, time, solver settings, max |C|
   std::string sceneName;          // for the overlay
   int highlightConstraint = -1;   // drawn in magenta with its force on body b as an arrow
+  // Fixed over a run, so that colours compare across its frames (from the framing pass,
+  // drawing/FrameView.h): the top of the |C| and |lambda| scales (0: this frame's own
+  // largest value), and the kinds the type legend lists (a KindSet; 0: those in this frame).
+  double errorScale = 0.0;
+  double impulseScale = 0.0;
+  std::uint32_t legendKinds = 0;
 };
 
 template <int D>
 render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options);
+
+// The largest value constraints are coloured by (|C| or |lambda|; 0 for Type) in the
+// world as it is now, the same the draw list's colour scale takes.
+template <int D>
+double largestColourValue(const World<D>& world, ColourBy colourBy);
 
 // Parses "type", "error" or "lambda"; false for anything else.
 bool parseColourBy(const std::string& text, ColourBy& colourBy);

@@ -41,8 +41,7 @@ bool prepareFolder(const std::string& folder) {
 FrameRecorder::FrameRecorder(const FrameOutputs& outputs, const FrameSettings& settings, long steps, double dt)
     : outputs_(outputs),
       every_(outputs.every),
-      frameCount_(outputs.every > 0 ? steps / outputs.every + 1 : 0),
-      frames_(settings) {
+      frameCount_(outputs.every > 0 ? steps / outputs.every + 1 : 0) {
   if (!outputs_.folder.empty()) madeFolder_ = prepareFolder(outputs_.folder);
   if (!outputs_.video.empty()) {
     video_ = std::make_unique<VideoEncoder>(outputs_.video, settings.width, settings.height, 1.0 / (dt * double(every_)));
@@ -58,8 +57,7 @@ FrameRecorder::~FrameRecorder() {
   }
 }
 
-void FrameRecorder::record(const render::DrawList& list, const FrameView& view) {
-  render::Image image = frames_.render(list, view);
+void FrameRecorder::record(render::Image image) {
   if (video_) video_->addFrame(image);
   if (!outputs_.folder.empty()) {
     if (pendingPng_.valid()) pendingPng_.get();  // rethrows a failed write

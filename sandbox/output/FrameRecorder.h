@@ -9,9 +9,8 @@
 #include <vector>
 
 #include "sandbox/drawing/FrameOptions.h"
-#include "sandbox/drawing/FrameView.h"
-#include "sandbox/drawing/OffscreenFrames.h"
 #include "sandbox/output/VideoEncoder.h"
+#include "sandbox/render/Image.h"
 
 namespace tether::sandbox {
 
@@ -31,7 +30,8 @@ class FrameRecorder {
   // The number of frames a run of `steps` steps records.
   long frameCount() const { return frameCount_; }
 
-  void record(const render::DrawList& list, const FrameView& view);
+  // A frame of settings' size, rendered by the caller (a single frame or a tiled one).
+  void record(render::Image image);
   // The last PNG is waited for and the video encoded and checked; nothing has its name yet.
   void finish();
   // Every frame and the video take their names (after finish(), with the run's other
@@ -44,7 +44,6 @@ class FrameRecorder {
   long every_;
   long frameCount_;
   long recorded_ = 0;
-  OffscreenFrames frames_;
   std::unique_ptr<VideoEncoder> video_;
   // The previous frame's PNG, encoded and written on another thread while the next
   // frame is simulated and drawn.

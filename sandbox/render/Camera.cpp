@@ -95,6 +95,28 @@ Camera frameBounds(const Eigen::AlignedBox3f& bounds, int dimension, float aspec
   return camera;
 }
 
+Camera placeInRegion(const Camera& regionCamera, int width, int height, const PixelRect& region) {
+  if (region.empty() || width <= 0 || height <= 0) return regionCamera;
+  Camera camera = regionCamera;
+  const float w = float(width), h = float(height);
+  // Where the region's centre is, in pixels from the frame's centre (right and up).
+  const float offsetX = 0.5f * (region.left + region.right) - 0.5f * w;
+  const float offsetY = 0.5f * h - 0.5f * (region.top + region.bottom);
+  const Eigen::Matrix4f view = regionCamera.view();
+  const Eigen::Vector3f right = view.block<1, 3>(0, 0).transpose(), up = view.block<1, 3>(1, 0).transpose();
+  float metresPerPixel = 0.0f;  // across the view, at the target's depth
+  if (camera.orthographic) {
+    metresPerPixel = regionCamera.orthoHeight / region.height();
+    camera.orthoHeight = metresPerPixel * h;
+  } else {
+    const float tanHalfFov = std::tan(0.5f * regionCamera.fovYDegrees * degrees) * h / region.height();
+    camera.fovYDegrees = 2.0f * std::atan(tanHalfFov) / degrees;
+    metresPerPixel = 2.0f * regionCamera.distance * tanHalfFov / h;
+  }
+  camera.target = regionCamera.target - metresPerPixel * (offsetX * right + offsetY * up);
+  return camera;
+}
+
 Grid gridFor(const Eigen::AlignedBox3f& bounds, int dimension) {
   Grid grid;
   grid.dimension = dimension;

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sandbox/render/PixelRect.h"
+
 namespace tether::render {
 
 struct Camera {
@@ -30,6 +32,13 @@ struct Camera {
 
 // A camera that shows all of bounds with a margin, for a frame of the given aspect.
 Camera frameBounds(const Eigen::AlignedBox3f& bounds, int dimension, float aspect);
+
+// The camera of a width x height frame that shows, inside `region` of it, what
+// `regionCamera` shows in a frame of the region's own size (the rest of the frame holds
+// text). Orthographic: the same scale and centre, exactly. Perspective: the field of
+// view widens so the region keeps regionCamera's, and the target moves across the view
+// so that regionCamera's target falls on the region's centre.
+Camera placeInRegion(const Camera& regionCamera, int width, int height, const PixelRect& region);
 
 // The ground grid under (3D) or behind (2D) a scene: lines every spacing metres, a
 // "nice" spacing (1, 2 or 5 times a power of ten) for the scene's size.

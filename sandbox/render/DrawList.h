@@ -47,12 +47,20 @@ struct Label {
   Colour colour;
 };
 
-// A colour bar with its range, for a scene coloured by a quantity.
+// A named colour of a legend (a kind of constraint and the colour it is drawn in).
+struct LegendEntry {
+  std::string name;
+  Colour colour;
+};
+
+// The legend: a colour bar with its range, for a scene coloured by a quantity, or (with
+// entries) the named colours of a scene coloured by kind.
 struct Legend {
   bool visible = false;
   std::string title;
   float minimum = 0.0f;
   float maximum = 1.0f;
+  std::vector<LegendEntry> entries;  // empty: a colour bar
 };
 
 struct DrawList {

@@ -1,9 +1,12 @@
 #pragma once
-// The text of a frame, drawn with Dear ImGui over the scene: labels at their anchors'
-// projections, the overlay lines (top left) and the colour legend (bottom right).
+// The text of a frame, drawn with Dear ImGui: labels at their anchors' projections
+// (inside the scene's part of the frame), the overlay lines in a strip along the top and
+// the legend in a strip along the bottom, where FrameLayout puts them for this frame's
+// size (the camera is framed clear of both strips: drawing/FrameView.h).
 
 #include "sandbox/render/Camera.h"
 #include "sandbox/render/DrawList.h"
+#include "sandbox/render/FrameLayout.h"
 
 struct ImDrawList;
 

@@ -37,7 +37,7 @@ BridgeFrame bridgeFrame(int width, int height) {
   options.sceneName = scene.info.name;
   BridgeFrame frame;
   frame.list = buildDrawList(world, options);
-  frame.view = frameView(scene.info.camera, frame.list.bounds, 3, width, height);
+  frame.view = frameView(scene.info.camera, frame.list.bounds, frame.list, width, height);
   return frame;
 }
 
@@ -79,7 +79,7 @@ void recordFrame(benchmark::State& state) {
   const std::string folder = (std::filesystem::temp_directory_path() / "tether_render_bench").string();
   {
     FrameRecorder recorder(FrameOutputs{folder, "", 1}, FrameSettings{}, 1'000'000, 1.0 / 60.0);
-    for (auto _ : state) recorder.record(frame.list, frame.view);
+    for (auto _ : state) recorder.record(renderer().render(frame.list, frame.view.grid, frame.view.camera));
     recorder.finish();
   }
   std::filesystem::remove_all(folder);

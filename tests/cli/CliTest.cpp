@@ -389,4 +389,43 @@ TEST_F(Cli, CompareRunsEachSolverAndPrintsATable) {
   EXPECT_TRUE(filesInDir().empty());
 }
 
+// The width and height a PNG's header gives.
+std::pair<int, int> pngSize(const std::string& png) {
+  auto at = [&](size_t i) {
+    return (int(std::uint8_t(png[i])) << 24) | (int(std::uint8_t(png[i + 1])) << 16) |
+           (int(std::uint8_t(png[i + 2])) << 8) | int(std::uint8_t(png[i + 3]));
+  };
+  if (png.size() < 24) return {0, 0};
+  return {at(16), at(20)};
+}
+
+// --compare with frames: the solvers side by side in tiled frames of the size asked for;
+// alone it stays the table.
+TEST_F(Cli, CompareWithFramesOrSnapshotWritesTiledFrames) {
+  const fs::path frames = dir_ / "frames", shot = dir_ / "tiles.png";
+  Result r = run("run pendulum --steps 20 --every 10 --size 320x180 --compare gauss-seidel,xpbd --frames " +
+                 frames.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("gauss-seidel, xpbd, side by side"), std::string::npos) << r.out;
+  for (const char* name : {"frame_000000.png", "frame_000001.png", "frame_000002.png"}) {
+    EXPECT_EQ(pngSize(readAll(frames / name)), std::make_pair(320, 180)) << name;
+  }
+  EXPECT_FALSE(fs::exists(frames / "frame_000003.png"));
+  r = run("snapshot pendulum --step 10 --size 640x360 --compare gauss-seidel,direct,jacobi --out " + shot.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(pngSize(readAll(shot)), std::make_pair(640, 360));
+  fs::remove_all(frames);
+  fs::remove(shot);
+  expectOneLineError(run("run pendulum --compare all --frames " + frames.string()), 2, "two to four");
+  expectOneLineError(run("snapshot pendulum --compare direct --out " + shot.string()), 2, "two to four");
+  expectOneLineError(run("snapshot pendulum --compare direct,xpbd --step 1 --iteration 1 --out " + shot.string()), 2,
+                     "--iteration");
+  expectOneLineError(run("snapshot pendulum --compare direct,xpbd --overlay solver --out " + shot.string()), 2,
+                     "--overlay solver");
+  expectOneLineError(run("run pendulum --compare direct,xpbd --frames " + frames.string() + " --metrics " +
+                         (dir_ / "m.csv").string()),
+                     2, "--compare");
+  EXPECT_TRUE(filesInDir().empty());
+}
+
 }  // namespace

@@ -46,7 +46,7 @@ class SolverTiles {
   const SceneInfo& info() const { return scenes_.front().info; }
   double dt() const;
   long stepCount() const;
-  // The most work of any one of the runs, checked as a single run's (checkRunWork).
+  // Each run's work, checked as a single run's is (checkRunWork).
   void checkWork(long steps, const char* overrideOption) const;
 
   // Frames every run over `steps` steps, sampled every `every` steps (frameRun), and

@@ -72,7 +72,7 @@ struct DrawList {
   std::vector<SolidSphere> frontSpheres;
   std::vector<Tube> frontTubes;
   std::vector<Label> labels;
-  std::vector<std::string> overlayLines;  // drawn top left, one per line
+  std::vector<std::string> overlayLines;  // drawn in a strip along the top, one per line
   Legend legend;
   Eigen::AlignedBox3f bounds;             // of everything in the list
 };

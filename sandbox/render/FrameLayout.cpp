@@ -8,7 +8,7 @@ namespace tether::render {
 
 namespace {
 
-// Wide enough for a swatch and the longest kind's name ("ball socket", "prismatic") and a gap,
+// Wide enough for a swatch, the longest kind's name ("prismatic") and a gap,
 // in units of the font size.
 constexpr float legendEntryEms = 8.0f;
 

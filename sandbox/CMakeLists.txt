@@ -52,6 +52,7 @@ target_link_libraries(tether_scene_images PUBLIC tether_scene tether_image PRIVA
 # knows nothing of physics.
 add_library(tether_render STATIC
   render/Camera.cpp
+  render/FrameLayout.cpp
   render/FrameTarget.cpp
   render/GlLoader.cpp
   render/ImGuiLayer.cpp
@@ -88,11 +89,13 @@ add_library(tether_sandbox STATIC
   commands/Spelling.cpp
   commands/ViewCommand.cpp
   commands/ViewSession.cpp
+  drawing/ConstraintKinds.cpp
   drawing/FrameOptions.cpp
   drawing/FrameView.cpp
   drawing/OffscreenFrames.cpp
   drawing/Picking.cpp
   drawing/SceneDrawing.cpp
+  drawing/SolverTiles.cpp
   output/FrameRecorder.cpp
   output/MetricsWriter.cpp
   output/OutputFile.cpp
@@ -103,6 +106,7 @@ add_library(tether_sandbox STATIC
   output/VideoEncoder.cpp
   output/WindowRecording.cpp
   panels/ControlPanel.cpp
+  panels/HistoryPanel.cpp
   panels/SolverLab.cpp
   panels/SolverPanel.cpp
   panels/TimePlots.cpp

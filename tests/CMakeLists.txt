@@ -62,7 +62,8 @@ target_link_libraries(sandbox_tests PRIVATE tether_sandbox GTest::gtest_main tet
 gtest_discover_tests(sandbox_tests DISCOVERY_TIMEOUT 60)
 
 # Rendering: golden images, blank frames, the window path against the off-screen path.
-add_executable(render_tests render/RenderTest.cpp render/WindowLayoutTest.cpp render/WindowTest.cpp)
+add_executable(render_tests render/RenderTest.cpp render/WindowLayoutTest.cpp render/WindowTest.cpp
+  render/OverlayPlacementTest.cpp render/LegendTest.cpp render/TiledFrameTest.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(render_tests PRIVATE
   TETHER_ASSET_DIR="${TETHER_ASSET_DIR}"

@@ -31,15 +31,16 @@ Eigen::Vector3d inertiaTimes(const Body<3>& body, const Eigen::Vector3d& w) {
 template <int D>
 ConstraintErrorSummary constraintErrors(const World<D>& world) {
   ConstraintErrorSummary summary;
-  const auto constraints = world.constraints();
-  if (constraints.empty()) return summary;
   double sumOfSquares = 0.0;
-  for (const auto& constraint : constraints) {
+  size_t counted = 0;
+  for (const auto& constraint : world.constraints()) {
+    if (constraint->userInput()) continue;  // a grab's pull towards the cursor is no joint's error
     const double error = constraint->positionError(world.bodies());
     summary.max = std::max(summary.max, error);
     sumOfSquares += error * error;
+    ++counted;
   }
-  summary.rms = std::sqrt(sumOfSquares / double(constraints.size()));
+  if (counted > 0) summary.rms = std::sqrt(sumOfSquares / double(counted));
   return summary;
 }
 

@@ -9,6 +9,8 @@ struct ConstraintErrorSummary {
   double max = 0.0;  // max over constraints of the constraint's error (see positionError)
   double rms = 0.0;  // root mean square over constraints
 };
+// Over the world's own constraints: the user's input (a mouse grab) pulls towards a
+// cursor and is no joint, so its distance from it is not counted.
 
 template <int D>
 ConstraintErrorSummary constraintErrors(const World<D>& world);

@@ -8,17 +8,22 @@
 #include <iostream>
 #include <optional>
 
+#include "physics/demos/Grab.h"
 #include "physics/demos/NinjaRope.h"
 #include "physics/solvers/SolverFactory.h"
 #include "physics/terrain/Terrain.h"
 #include "physics/world/Measures.h"
+#include "physics/world/WorldHistory.h"
 #include "sandbox/commands/CommandError.h"
 #include "sandbox/commands/RealTimeClock.h"
 #include "sandbox/commands/SceneCatalog.h"
 #include "sandbox/drawing/FrameView.h"
+#include "sandbox/drawing/Picking.h"
+#include "sandbox/drawing/SolverTiles.h"
 #include "sandbox/output/OutputFile.h"
 #include "sandbox/output/WindowRecording.h"
 #include "sandbox/panels/ControlPanel.h"
+#include "sandbox/panels/HistoryPanel.h"
 #include "sandbox/panels/SolverLab.h"
 #include "sandbox/panels/SolverPanel.h"
 #include "sandbox/panels/TimePlots.h"
@@ -54,17 +59,30 @@ void moveCamera(render::Camera& camera, const window::WindowInput& input, float 
   camera.target += (-input.panX * right + input.panY * up) * metresPerPixel;
 }
 
-// Tiles of the scene's rectangle for n panes: one, two side by side, three or four in a
-// two-by-two grid (whole pixels, so each tile is a frame of its own size).
-std::vector<PixelRect> tilesOf(const PixelRect& scene, size_t n) {
-  const int columns = n <= 1 ? 1 : 2, rows = n <= 2 ? 1 : 2;
-  const int width = int(scene.width) / columns, height = int(scene.height) / rows;
+// Tiles of the scene's rectangle for n panes, placed as tiled frames place them
+// (SolverTiles: two side by side or stacked, whichever shows the scene larger; three or
+// four two by two), in whole pixels so that each tile is a frame of its own size.
+std::vector<PixelRect> tilesOf(const PixelRect& scene, size_t n, float sceneAspect, const render::TextNeeds& needs) {
+  const TileGrid grid = tileGrid(int(n), int(scene.width()), int(scene.height()), sceneAspect, needs);
   std::vector<PixelRect> tiles;
   for (size_t k = 0; k < n; ++k) {
-    tiles.push_back({scene.x + float(int(k) % columns * width), scene.y + float(int(k) / columns * height), float(width),
-                     float(height)});
+    const PixelRect tile = grid.tile(int(k));
+    tiles.push_back({scene.left + tile.left, scene.top + tile.top, scene.left + tile.right, scene.top + tile.bottom});
   }
   return tiles;
+}
+
+bool sameNeeds(const render::TextNeeds& a, const render::TextNeeds& b) {
+  return a.overlayLines == b.overlayLines && a.colourBar == b.colourBar && a.legendEntries == b.legendEntries;
+}
+
+// How hard the mouse pulls: as the Box2D testbed's mouse joint, up to a thousand times the
+// body's mass in newtons, with a 5 Hz spring damped at 0.7.
+template <int D>
+GrabSettings grabSettingsFor(const Body<D>& body) {
+  GrabSettings settings;
+  settings.maxForce = body.inverseMass > 0.0 ? 1000.0 / body.inverseMass : 1000.0;
+  return settings;
 }
 
 // Draws text into ImGui's background list as the text layer does for a frame of the tile's
@@ -75,12 +93,22 @@ void drawInTile(const PixelRect& tile, Draw&& draw) {
   const int first = background->VtxBuffer.Size;
   draw(background);
   for (int i = first; i < background->VtxBuffer.Size; ++i) {
-    background->VtxBuffer[i].pos.x += tile.x;
-    background->VtxBuffer[i].pos.y += tile.y;
+    background->VtxBuffer[i].pos.x += tile.left;
+    background->VtxBuffer[i].pos.y += tile.top;
   }
 }
 
 }  // namespace
+
+// What the window keeps beside a world: the mouse's grab (it adds its helper body to the
+// world before the first kept step) and the history of the run.
+template <int D>
+struct WorldTools {
+  WorldTools(World<D>& world, size_t historyBudget) : grab(world), history(historyBudget) {}
+  Grab<D> grab;
+  WorldHistory<D> history;
+  typename Space<D>::Vec grabbedAt = Space<D>::zeroVec();  // where the grab began: the drag's depth
+};
 
 // One scene under one solver: a tile of the window.
 struct Pane {
@@ -88,6 +116,12 @@ struct Pane {
   std::unique_ptr<Scene> scene;
   SolverLab lab;
   std::unique_ptr<render::FrameTarget> target;
+  std::variant<std::monostate, WorldTools<2>, WorldTools<3>> tools;
+
+  template <int D>
+  WorldTools<D>& toolsOf(const World<D>&) {
+    return std::get<WorldTools<D>>(tools);
+  }
 };
 
 struct ViewSession::State {
@@ -103,6 +137,11 @@ struct ViewSession::State {
   TimePlots plots;
   FrameView view;
   bool needsFraming = true;
+  float framedAspect = 16.0f / 9.0f;  // of the framed bounds: how tiles are placed
+  render::TextNeeds framedNeeds;      // the text strips the view was framed clear of
+  Eigen::AlignedBox3f framedBounds;   // what the view was framed on
+  bool needsRefit = false;            // the text's strips changed: the same bounds framed clear of them
+  bool grabbing = false;              // the left button holds a grab
   RealTimeClock clock;
   bool fixedFrameTime = false;  // scripted or captured: every frame lasts 1/60 s, so runs repeat
   window::ScriptedInput script;
@@ -110,6 +149,7 @@ struct ViewSession::State {
   std::string message;
   float lastSwing = 0.0f, lastReel = 0.0f;
   bool draggingCamera = false;
+  HistoryRequest historyRequest;  // what the history panel asked this frame
   std::unique_ptr<WindowRecording> recording;
   std::string scenePath;  // the file watched for edits
   fs::file_time_type sceneWritten{};
@@ -148,7 +188,19 @@ struct ViewSession::State {
       loaded.push_back(std::move(pane));
     }
     panes = std::move(loaded);
-    for (Pane& pane : panes) std::visit([&](auto& world) { pane.lab.attach(world); }, pane.scene->world);
+    grabbing = false;
+    // The panes share the history's memory budget.
+    const size_t budget = WorldHistory<2>::defaultBudgetBytes / panes.size();
+    for (Pane& pane : panes) {
+      std::visit(
+          [&](auto& world) {
+            pane.lab.attach(world);
+            using Tools = std::decay_t<decltype(pane.toolsOf(world))>;
+            pane.tools.template emplace<Tools>(world, budget);
+            pane.toolsOf(world).history.record(world);
+          },
+          pane.scene->world);
+    }
     selected = std::min(selected, panes.size() - 1);
     std::visit(
         [&](auto& world) {
@@ -196,6 +248,7 @@ struct ViewSession::State {
     if (input.togglePlay) controls.playing = !controls.playing;
     if (input.stepOnce) ++controls.stepRequests;
     if (input.restart) controls.restartRequested = true;
+    if (input.stepBack) stepBack();
     if (input.reload) reloadIfEdited(true);
     if (input.toggleRecording) toggleRecording();
     // The same game input to every tile, so they stay in step.
@@ -239,19 +292,122 @@ struct ViewSession::State {
     }
   }
 
-  // The mouse in the scene: a press in a tile selects its pane and starts a camera drag.
+  // The mouse in the scene: a press in a tile selects its pane; on a moving body it grabs
+  // the body (in every tile, at the same point, so the tiles stay comparable) and the drag
+  // pulls it; elsewhere the drag moves the camera.
   void handleMouse(window::WindowInput& input, const std::vector<PixelRect>& tiles) {
     if (input.leftPressed) {
       draggingCamera = false;
       for (size_t k = 0; k < tiles.size(); ++k) {
-        if (tiles[k].contains(input.mouseX, input.mouseY)) {
-          selected = k;
-          draggingCamera = true;
-        }
+        if (!tiles[k].contains(input.mouseX, input.mouseY)) continue;
+        selected = k;
+        grabbing = std::visit([&](auto& world) { return startGrab(world, input, tiles[k]); }, panes[k].scene->world);
+        draggingCamera = !grabbing;
       }
+    }
+    if (grabbing) {
+      const PixelRect& tile = tiles[std::min(selected, tiles.size() - 1)];
+      if (input.leftDown) {
+        for (Pane& pane : panes) std::visit([&](auto& world) { dragGrab(pane, world, input, tile); }, pane.scene->world);
+      } else {
+        releaseGrab();
+      }
+      input.dragX = input.dragY = 0.0f;  // the drag is the grab's, not the camera's
     }
     if (!input.leftDown) draggingCamera = false;
     if (!draggingCamera && !input.leftPressed) input.dragX = input.dragY = 0.0f;
+  }
+
+  // The body under the cursor, grabbed in every pane. False (a camera drag) off any body.
+  template <int D>
+  bool startGrab(World<D>& picked, const window::WindowInput& input, const PixelRect& tile) {
+    const auto pick = pickBody(picked, view.camera, input.mouseX - tile.left, input.mouseY - tile.top,
+                               int(tile.width()), int(tile.height()));
+    if (!pick) return false;
+    for (const Pane& pane : panes) {
+      if (!std::get<World<D>>(pane.scene->world).atStepStart()) {
+        message = "a grab waits for the step to finish (Step frame)";
+        return true;  // the press is still not a camera drag
+      }
+    }
+    for (Pane& pane : panes) {
+      World<D>& world = std::get<World<D>>(pane.scene->world);
+      WorldTools<D>& tools = pane.toolsOf(world);
+      tools.grab.grab(world, pick->body, pick->point, grabSettingsFor(world.bodies()[size_t(pick->body)]));
+      tools.grabbedAt = pick->point;
+    }
+    message = "grabbed " + picked.bodies()[size_t(pick->body)].name + ": drag to pull, let go to release";
+    return true;
+  }
+
+  template <int D>
+  void dragGrab(Pane& pane, World<D>& world, const window::WindowInput& input, const PixelRect& tile) {
+    WorldTools<D>& tools = pane.toolsOf(world);
+    if (!tools.grab.holding(world)) return;
+    tools.grab.moveTo(world, pointUnder<D>(view.camera, input.mouseX - tile.left, input.mouseY - tile.top,
+                                           int(tile.width()), int(tile.height()), tools.grabbedAt));
+  }
+
+  // Lets go in every pane (waiting for the end of a step begun by iterations).
+  void releaseGrab() {
+    for (Pane& pane : panes) {
+      std::visit(
+          [&](auto& world) {
+            if (world.atStepStart()) pane.toolsOf(world).grab.release(world);
+          },
+          pane.scene->world);
+    }
+    grabbing = std::any_of(panes.begin(), panes.end(), [](Pane& pane) {
+      return std::visit([&](auto& world) { return pane.toolsOf(world).grab.holding(world); }, pane.scene->world);
+    });
+    if (!grabbing && message.rfind("grabbed ", 0) == 0) message.clear();
+  }
+
+  // --- the history ----------------------------------------------------------------------------
+
+  HistoryStatus historyStatus() {
+    HistoryStatus status;
+    Pane& pane = panes[selected];
+    std::visit(
+        [&](auto& world) {
+          const auto& history = pane.toolsOf(world).history;
+          status.oldestStep = history.oldestStep();
+          status.newestStep = history.newestStep();
+          status.currentStep = long(world.stepCount());
+          status.bytes = history.bytes();
+          status.budget = history.budget();
+          status.insideStep = !world.atStepStart();
+        },
+        pane.scene->world);
+    return status;
+  }
+
+  // Every pane back (or forward) to a kept step, paused there; a grab is let go.
+  void restoreStep(long step) {
+    for (Pane& pane : panes) {
+      std::visit(
+          [&](auto& world) {
+            const auto& history = pane.toolsOf(world).history;
+            if (world.atStepStart() && history.contains(step)) history.restore(world, step);
+          },
+          pane.scene->world);
+    }
+    grabbing = false;
+    controls.playing = false;
+    const double time = std::visit([](const auto& world) { return world.time(); }, panes[selected].scene->world);
+    plots.forgetAfter(time);
+    message = "at step " + std::to_string(step) + " of the history: play to run on from here";
+  }
+
+  void stepBack() {
+    const HistoryStatus status = historyStatus();
+    if (status.insideStep) {
+      message = "inside a step: finish it (Step frame) to go back";
+    } else if (status.currentStep - 1 < status.oldestStep || status.currentStep - 1 > status.newestStep) {
+      message = "no earlier step is kept";
+    } else {
+      restoreStep(status.currentStep - 1);
+    }
   }
 
   void toggleRecording() {
@@ -283,7 +439,7 @@ struct ViewSession::State {
 
   // --- the panel's requests, the step ----------------------------------------------------------
 
-  void act(const PixelRect& tile) {
+  void act(const PixelRect& scene) {
     if (!controls.sceneRequest.empty()) {
       sceneId = controls.sceneRequest;
       controls.sceneRequest.clear();
@@ -311,26 +467,55 @@ struct ViewSession::State {
       controls.reframeRequested = false;
       needsFraming = false;
       // Framed like the scene's snapshots and videos: on the whole run of the scene, and
-      // for tiles on all of theirs, so that they share one camera.
-      Eigen::AlignedBox3f bounds;
+      // for tiles on all of theirs, so that they share one camera; at the start, the run's
+      // colour scales and legend too (RunFraming), as its snapshots and videos have them.
+      RunFraming framing;
+      bool wholeRun = false;
       for (const Pane& pane : panes) {
-        bounds.extend(std::visit(
+        std::visit(
             [&](const auto& world) {
               const long steps = framingSteps(plan.simulation, pane.scene->info, world.settings().dt, 0);
-              if (world.stepCount() == 0) return boundsOverRun(sceneId, simulationFor(pane), steps, 1, controls.draw);
-              return buildDrawList(world, controls.draw).bounds;  // "Frame" later: what is there now
+              if (world.stepCount() == 0) {
+                framing.extend(frameRun(sceneId, simulationFor(pane), steps, 1, controls.draw));
+                wholeRun = true;
+              } else {
+                framing.bounds.extend(buildDrawList(world, controls.draw).bounds);  // "Frame" later: what is there now
+              }
             },
-            pane.scene->world));
+            pane.scene->world);
       }
-      view = frameView(panes.front().scene->info.camera, bounds, panes.front().scene->info.dimension, int(tile.width),
-                       int(tile.height));
+      if (wholeRun) controls.draw = framing.fixedFor(controls.draw);
+      framedBounds = framing.bounds;
+      needsRefit = true;
+    }
+    if (needsRefit) {
+      needsRefit = false;
+      const Eigen::Vector3f size =
+          framedBounds.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Ones()) : Eigen::Vector3f(framedBounds.sizes());
+      framedAspect = std::clamp(size.x() / std::max(size.y(), 1e-6f), 0.1f, 10.0f);
+      const render::DrawList list =
+          std::visit([&](const auto& world) { return buildDrawList(world, paneDraw(panes.front())); }, panes.front().scene->world);
+      framedNeeds = render::textNeedsOf(list);
+      const std::vector<PixelRect> tiles = tilesOf(scene, panes.size(), framedAspect, framedNeeds);
+      view = frameView(panes.front().scene->info.camera, framedBounds, list, int(tiles.front().width()),
+                       int(tiles.front().height()));
     }
   }
 
+  // How a pane is drawn: the panel's options, its selected constraint highlighted, and in
+  // tiles always the overlay, which names the tile's solver and its error.
+  DrawOptions paneDraw(const Pane& pane) const {
+    DrawOptions draw = controls.draw;
+    draw.highlightConstraint = &pane == &panes[selected] ? solverPanel.selectedConstraint : -1;
+    if (panes.size() > 1) draw.overlay = true;
+    return draw;
+  }
+
   template <int D>
-  bool stepInside(World<D>& world) {
+  bool stepInside(Pane& pane, World<D>& world) {
     if (solverPanel.stepIteration) world.advanceIteration();
     else world.advanceSubstep();
+    if (world.atStepStart()) pane.toolsOf(world).history.record(world);  // the step is whole
     return world.isFinite();
   }
 
@@ -340,7 +525,7 @@ struct ViewSession::State {
     if (solverPanel.stepIteration || solverPanel.stepSubstep) {
       controls.playing = false;
       for (Pane& pane : panes) {
-        const bool finite = std::visit([&](auto& world) { return stepInside(world); }, pane.scene->world);
+        const bool finite = std::visit([&](auto& world) { return stepInside(pane, world); }, pane.scene->world);
         if (!finite) message = "the simulation diverged inside a step";
       }
     }
@@ -357,7 +542,14 @@ struct ViewSession::State {
     if (controls.playing) steps += played;
     try {
       for (long i = 0; i < steps; ++i) {
-        for (Pane& pane : panes) std::visit([&](auto& world) { stepChecked(world); }, pane.scene->world);
+        for (Pane& pane : panes) {
+          std::visit(
+              [&](auto& world) {
+                stepChecked(world);
+                pane.toolsOf(world).history.record(world);
+              },
+              pane.scene->world);
+        }
         std::visit([&](const auto& world) { plots.record(world); }, panes[selected].scene->world);
       }
     } catch (const CommandError& e) {
@@ -394,43 +586,40 @@ struct ViewSession::State {
 
   void drawPanels(const ViewLayout& layout) {
     const PixelRect& side = layout.sideBar;
-    drawControlPanel(controls, status(), sceneIds, availableSolvers(), side.x, side.y, side.width, side.height, [&] {
+    drawControlPanel(controls, status(), sceneIds, availableSolvers(), side.left, side.top, side.width(), side.height(), [&] {
       if (ImGui::CollapsingHeader("Plots over time", ImGuiTreeNodeFlags_DefaultOpen)) plots.draw();
+      historyRequest = drawHistoryPanel(historyStatus());
     });
     dock.docked = true;
-    dock.x = layout.bottomDock.x;
-    dock.y = layout.bottomDock.y;
-    dock.width = layout.bottomDock.width;
-    dock.height = layout.bottomDock.height;
+    dock.x = layout.bottomDock.left;
+    dock.y = layout.bottomDock.top;
+    dock.width = layout.bottomDock.width();
+    dock.height = layout.bottomDock.height();
     solverPanel.running = controls.playing;
     Pane& pane = panes[selected];
     std::visit([&](auto& world) { drawSolverPanel(world, pane.lab, solverPanel, dock); }, pane.scene->world);
   }
 
-  void drawPane(Pane& pane, const PixelRect& tile, int windowHeight, bool labelled) {
-    const int width = int(tile.width), height = int(tile.height);
+  void drawPane(Pane& pane, const PixelRect& tile, int windowHeight) {
+    const int width = int(tile.width()), height = int(tile.height());
     if (width < 16 || height < 16) return;
     if (!pane.target || pane.target->width() != width || pane.target->height() != height) {
       pane.target = std::make_unique<render::FrameTarget>(width, height);
     }
-    DrawOptions draw = controls.draw;
-    draw.highlightConstraint = &pane == &panes[selected] ? solverPanel.selectedConstraint : -1;
-    const render::DrawList list = std::visit([&](const auto& world) { return buildDrawList(world, draw); }, pane.scene->world);
+    const render::DrawList list =
+        std::visit([&](const auto& world) { return buildDrawList(world, paneDraw(pane)); }, pane.scene->world);
+    // Text that needs other strips than the view was framed for (the overlay switched on,
+    // a legend) frames the same bounds again clear of them, so that it never covers the scene.
+    if (&pane == &panes.front() && !sameNeeds(render::textNeedsOf(list), framedNeeds)) needsRefit = true;
     pane.target->bindForScene();
     renderer.draw(list, view.grid, view.camera, width, height);
     pane.target->resolveAndBindForOverlay();
-    pane.target->copyToWindow(int(tile.x), int(tile.y), windowHeight);
+    pane.target->copyToWindow(int(tile.left), int(tile.top), windowHeight);
     drawInTile(tile, [&](ImDrawList* target) {
       render::drawTextLayer(target, list, view.camera, width, height);
-      if (labelled) {  // which solver, and how far its joints are apart
-        const double error = std::visit([](const auto& world) { return constraintErrors(world).max; }, pane.scene->world);
-        char text[160];
-        std::snprintf(text, sizeof text, "%s   max |C| %.3g", pane.solver.c_str(), error);
-        const ImVec2 size = ImGui::CalcTextSize(text);
-        const ImVec2 at(float(width) - size.x - 12.0f, 8.0f);
-        target->AddRectFilled(ImVec2(at.x - 6.0f, at.y - 4.0f), ImVec2(at.x + size.x + 6.0f, at.y + size.y + 4.0f),
-                              &pane == &panes[selected] ? IM_COL32(255, 236, 170, 235) : IM_COL32(255, 255, 255, 225), 4.0f);
-        target->AddText(at, IM_COL32(20, 24, 32, 255), text);
+      if (panes.size() > 1 && &pane == &panes[selected]) {  // the tile the solver panel shows
+        target->AddRect(ImVec2(1.5f, 1.5f), ImVec2(float(width) - 1.5f, float(height) - 1.5f), IM_COL32(230, 150, 30, 255),
+                        0.0f, 0, 3.0f);
       }
     });
   }
@@ -475,21 +664,24 @@ struct ViewSession::State {
         continue;
       }
       const ViewLayout layout = layoutView(width, height, window.fontPixels(), !dock.folded, plan.hideUi);
-      const std::vector<PixelRect> tiles = tilesOf(layout.scene, panes.size());
+      std::vector<PixelRect> tiles = tilesOf(layout.scene, panes.size(), framedAspect, framedNeeds);
       // Last frame's requests first, then the step, then the panels show the result.
       handleKeys(input);
       handleMouse(input, tiles);
       if (frame % 30 == 0) reloadIfEdited(false);
-      act(tiles.front());
+      act(layout.scene);
+      tiles = tilesOf(layout.scene, panes.size(), framedAspect, framedNeeds);  // framed again, or a new scene
       advance();
-      moveCamera(view.camera, input, tiles.front().height);
+      moveCamera(view.camera, input, tiles.front().height());
       if (!plan.hideUi) drawPanels(layout);
+      if (historyRequest.restoreStep >= 0) restoreStep(historyRequest.restoreStep);  // shown next frame
+      historyRequest = {};
 
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, width, height);
       glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      for (size_t k = 0; k < panes.size(); ++k) drawPane(panes[k], tiles[k], height, panes.size() > 1);
+      for (size_t k = 0; k < panes.size(); ++k) drawPane(panes[k], tiles[k], height);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, width, height);
       window.drawUi();

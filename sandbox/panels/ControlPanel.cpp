@@ -30,7 +30,11 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
                       const std::function<void()>& more) {
   ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
-  ImGui::Begin("Tether", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  // The scroll bar always there: the panel keeps its layout as lines come and go (a
+  // recording's frames stay the same picture while paused).
+  ImGui::Begin("Tether", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_AlwaysVerticalScrollbar);
 
   std::string scene = status.sceneId;
   if (nameCombo("scene", scene, sceneIds)) c.sceneRequest = scene;

@@ -17,6 +17,10 @@ void TimePlots::record(const World<D>& world) {
 
 void TimePlots::clear() { samples_.clear(); }
 
+void TimePlots::forgetAfter(double time) {
+  while (!samples_.empty() && samples_.back().time > time) samples_.pop_back();
+}
+
 void TimePlots::draw() const {
   if (samples_.empty()) {
     ImGui::TextDisabled("(plots start with the first step)");

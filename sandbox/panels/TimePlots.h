@@ -15,6 +15,8 @@ class TimePlots {
   template <int D>
   void record(const World<D>& world);
   void clear();
+  // Drops the samples after `time` (the world went back to it).
+  void forgetAfter(double time);
   // Inside the current ImGui window, as wide as it is.
   void draw() const;
 

@@ -8,7 +8,7 @@ ViewLayout layoutView(int width, int height, float fontPixels, bool dockOpen, bo
   const float w = float(width), h = float(height);
   ViewLayout layout;
   if (hidden) {
-    layout.scene = {0.0f, 0.0f, w, h};
+    layout.scene = {0.0f, 0.0f, w, h};  // left, top, right, bottom
     return layout;
   }
   // The side bar holds about 26 characters a line; never more than 40 % of the width.
@@ -17,8 +17,8 @@ ViewLayout layoutView(int width, int height, float fontPixels, bool dockOpen, bo
   // (a third of the height, at least 12 lines and at most half the window).
   const float titleBar = 1.6f * fontPixels + 4.0f;
   const float dockHeight = dockOpen ? std::clamp(0.34f * h, std::min(12.0f * fontPixels, 0.5f * h), 0.5f * h) : titleBar;
-  layout.sideBar = {w - sideWidth, 0.0f, sideWidth, h};
-  layout.bottomDock = {0.0f, h - dockHeight, w - sideWidth, dockHeight};
+  layout.sideBar = {w - sideWidth, 0.0f, w, h};
+  layout.bottomDock = {0.0f, h - dockHeight, w - sideWidth, h};
   layout.scene = {0.0f, 0.0f, w - sideWidth, h - dockHeight};
   return layout;
 }

@@ -6,16 +6,11 @@
 // within shares of the window, so a projector at 1920x1080 gets readable panels and a
 // scene as large as before.
 
+#include "sandbox/render/PixelRect.h"
+
 namespace tether::sandbox {
 
-// Pixels, from the window's top left corner.
-struct PixelRect {
-  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
-  bool contains(float px, float py) const { return px >= x && px < x + width && py >= y && py < y + height; }
-  bool overlaps(const PixelRect& other) const {
-    return x < other.x + other.width && other.x < x + width && y < other.y + other.height && other.y < y + height;
-  }
-};
+using render::PixelRect;  // pixels from the window's top left corner
 
 struct ViewLayout {
   PixelRect scene;

@@ -13,7 +13,7 @@ namespace tether::window {
 
 namespace {
 
-const std::vector<std::string> pressKeys = {"space", "s", "r", "f", "e", "v", "l", "right"};
+const std::vector<std::string> pressKeys = {"space", "s", "r", "f", "e", "v", "l", "right", "b", "backspace"};
 const std::vector<std::string> holdKeys = {"a", "d", "w", "q", "up", "down"};
 
 bool isOneOf(const std::string& name, const std::vector<std::string>& names) {
@@ -112,6 +112,7 @@ void ScriptedInput::apply(long frame, WindowInput& input) {
       case Event::Kind::Key:
         if (e.name == "space") input.togglePlay = true;
         if (e.name == "s" || e.name == "right") input.stepOnce = true;
+        if (e.name == "b" || e.name == "backspace") input.stepBack = true;
         if (e.name == "r") input.restart = true;
         if (e.name == "f") input.fire = true;
         if (e.name == "e") input.explode = true;

@@ -3,7 +3,7 @@
 // window's interaction can be tested under Xvfb and a demo recorded the same way twice.
 //
 //   { "events": [
-//       { "frame": 10, "key": "space" },                 a press: space, s, r, f, e, v, l, right
+//       { "frame": 10, "key": "space" },                 a press: space, s, r, f, e, v, l, right, b
 //       { "frame": 20, "hold": "d", "frames": 30 },      held for a number of frames: a, d, w, q, up, down
 //       { "frame": 50, "mouse": "press", "at": [640, 300] },   the left button, window pixels
 //       { "frame": 51, "mouse": "move", "at": [700, 300] },

@@ -119,6 +119,7 @@ WindowInput Window::beginFrame() {
     input.togglePlay = ImGui::IsKeyPressed(GLFW_KEY_SPACE, false);
     input.stepOnce = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) || ImGui::IsKeyPressed(GLFW_KEY_S);
     input.restart = ImGui::IsKeyPressed(GLFW_KEY_R, false);
+    input.stepBack = ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE) || ImGui::IsKeyPressed(GLFW_KEY_B);
     input.toggleRecording = ImGui::IsKeyPressed(GLFW_KEY_V, false);
     input.reload = ImGui::IsKeyPressed(GLFW_KEY_L, false);
     auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0f : 0.0f; };

@@ -23,6 +23,7 @@ struct WindowInput {
   float scroll = 0.0f;               // wheel notches, positive away from the user
   bool togglePlay = false;           // space
   bool stepOnce = false;             // right arrow or S
+  bool stepBack = false;             // backspace or B: one step back in the history
   bool restart = false;              // R
   bool toggleRecording = false;      // V: record the window to a video (or frames) and stop
   bool reload = false;               // L: load the scene file again (also when it changes)

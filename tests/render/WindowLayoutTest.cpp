@@ -21,8 +21,8 @@ namespace {
 // size, lands inside it (a pixel of slack for rounding).
 bool inside(const render::Camera& camera, const PixelRect& rect, const Eigen::Vector3f& point) {
   Eigen::Vector2f pixel;
-  if (!camera.project(point, int(rect.width), int(rect.height), pixel)) return false;
-  return pixel.x() >= -1.0f && pixel.y() >= -1.0f && pixel.x() <= rect.width + 1.0f && pixel.y() <= rect.height + 1.0f;
+  if (!camera.project(point, int(rect.width()), int(rect.height()), pixel)) return false;
+  return pixel.x() >= -1.0f && pixel.y() >= -1.0f && pixel.x() <= rect.width() + 1.0f && pixel.y() <= rect.height() + 1.0f;
 }
 
 // What a student watches of a world: every moving body (the corners of its shape's box,
@@ -65,11 +65,11 @@ TEST(WindowLayout, PanelsAndSceneNeverOverlap) {
   for (const auto& [width, height] : {std::pair{1280, 720}, std::pair{1920, 1080}, std::pair{800, 600}}) {
     for (bool dockOpen : {true, false}) {
       const ViewLayout layout = layoutView(width, height, render::ImGuiLayer::fontPixelsFor(height), dockOpen, false);
-      EXPECT_FALSE(layout.scene.overlaps(layout.sideBar));
-      EXPECT_FALSE(layout.scene.overlaps(layout.bottomDock));
-      EXPECT_FALSE(layout.sideBar.overlaps(layout.bottomDock));
-      EXPECT_GT(layout.scene.width * layout.scene.height, 0.35f * float(width * height)) << "the scene gets too little";
-      EXPECT_FLOAT_EQ(layout.scene.width + layout.sideBar.width, float(width));
+      EXPECT_FALSE(layout.scene.intersects(layout.sideBar));
+      EXPECT_FALSE(layout.scene.intersects(layout.bottomDock));
+      EXPECT_FALSE(layout.sideBar.intersects(layout.bottomDock));
+      EXPECT_GT(layout.scene.width() * layout.scene.height(), 0.35f * float(width * height)) << "the scene gets too little";
+      EXPECT_FLOAT_EQ(layout.scene.width() + layout.sideBar.width(), float(width));
     }
   }
 }
@@ -84,7 +84,7 @@ TEST(WindowLayout, NoBodyOfABuiltInSceneIsDrawnUnderAPanel) {
             DrawOptions draw;
             const long steps = framingSteps(SimulationOptions{}, scene.info, world.settings().dt, 0);
             const FrameView view = frameView(scene.info.camera, boundsOverRun(id, SimulationOptions{}, steps, 1, draw),
-                                             scene.info.dimension, int(layout.scene.width), int(layout.scene.height));
+                                             scene.info.dimension, int(layout.scene.width()), int(layout.scene.height()));
             long outside = 0, checked = 0;
             const long every = std::max(1L, steps / 120);
             for (long step = 0; step <= steps; ++step) {

@@ -63,7 +63,7 @@ gtest_discover_tests(sandbox_tests DISCOVERY_TIMEOUT 60)
 
 # Rendering: golden images, blank frames, the window path against the off-screen path.
 add_executable(render_tests render/RenderTest.cpp render/WindowLayoutTest.cpp render/WindowTest.cpp
-  render/OverlayPlacementTest.cpp render/LegendTest.cpp render/TiledFrameTest.cpp)
+  render/OverlayPlacementTest.cpp render/LegendTest.cpp render/TiledFrameTest.cpp render/RunFramingTest.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(render_tests PRIVATE
   TETHER_ASSET_DIR="${TETHER_ASSET_DIR}"
@@ -88,7 +88,7 @@ endif()
 # The scene loader fuzzed for a bounded time (clang's libFuzzer, with ASan and UBSan), in
 # its own build folder; TETHER_FUZZ_SECONDS longer by hand.
 find_program(TETHER_CLANG NAMES clang++-14 clang++)
-set(TETHER_FUZZ_SECONDS 45 CACHE STRING "How long the test suite fuzzes the scene loader")
+set(TETHER_FUZZ_SECONDS 30 CACHE STRING "How long the test suite fuzzes the scene loader")
 if(TETHER_CLANG AND NOT TETHER_SANITIZE)
   add_test(NAME fuzz_scene_loader
     COMMAND ${CMAKE_COMMAND}

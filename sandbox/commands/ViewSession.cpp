@@ -330,11 +330,14 @@ struct ViewSession::State {
         return true;  // the press is still not a camera drag
       }
     }
+    // The same point of the same body in every tile (where the tiles' runs have taken it).
+    const auto local = picked.bodies()[size_t(pick->body)].localPoint(pick->point);
     for (Pane& pane : panes) {
       World<D>& world = std::get<World<D>>(pane.scene->world);
       WorldTools<D>& tools = pane.toolsOf(world);
-      tools.grab.grab(world, pick->body, pick->point, grabSettingsFor(world.bodies()[size_t(pick->body)]));
-      tools.grabbedAt = pick->point;
+      const Body<D>& body = world.bodies()[size_t(pick->body)];
+      tools.grabbedAt = body.worldPoint(local);
+      tools.grab.grab(world, pick->body, tools.grabbedAt, grabSettingsFor(body));
     }
     message = "grabbed " + picked.bodies()[size_t(pick->body)].name + ": drag to pull, let go to release";
     return true;
@@ -586,10 +589,11 @@ struct ViewSession::State {
 
   void drawPanels(const ViewLayout& layout) {
     const PixelRect& side = layout.sideBar;
-    drawControlPanel(controls, status(), sceneIds, availableSolvers(), side.left, side.top, side.width(), side.height(), [&] {
-      if (ImGui::CollapsingHeader("Plots over time", ImGuiTreeNodeFlags_DefaultOpen)) plots.draw();
-      historyRequest = drawHistoryPanel(historyStatus());
-    });
+    drawControlPanel(controls, status(), sceneIds, availableSolvers(), side.left, side.top, side.width(), side.height(),
+        [&] { historyRequest = drawHistoryPanel(historyStatus()); },
+        [&] {
+          if (ImGui::CollapsingHeader("Plots over time", ImGuiTreeNodeFlags_DefaultOpen)) plots.draw();
+        });
     dock.docked = true;
     dock.x = layout.bottomDock.left;
     dock.y = layout.bottomDock.top;

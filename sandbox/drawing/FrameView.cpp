@@ -1,6 +1,7 @@
 #include "sandbox/drawing/FrameView.h"
 
 #include <algorithm>
+#include <cfloat>
 
 #include "sandbox/commands/Interruption.h"
 
@@ -21,6 +22,19 @@ render::Camera hintedCamera(const CameraHint& hint, const Eigen::AlignedBox3f& b
   if (hint.yawDegrees) camera.yawDegrees = float(*hint.yawDegrees);
   if (hint.pitchDegrees) camera.pitchDegrees = float(*hint.pitchDegrees);
   return camera;
+}
+
+// How far a run's framing follows its bodies: one and a half times the size of the scene
+// at the start beyond it on every side. A swing (a chain released horizontally hangs its
+// length below), a fall or a ride across the level stays in the picture; a run that blows
+// up (a body thrown hundreds of metres) is not followed beyond it, so the rest of the
+// scene stays large enough to see while the runaway leaves the frame.
+Eigen::AlignedBox3f reachOf(const Eigen::AlignedBox3f& start) {
+  if (start.isEmpty()) {
+    return Eigen::AlignedBox3f(Eigen::Vector3f::Constant(-FLT_MAX), Eigen::Vector3f::Constant(FLT_MAX));
+  }
+  const float margin = std::max(1.5f * start.sizes().norm(), 1.0f);
+  return Eigen::AlignedBox3f(start.min() - Eigen::Vector3f::Constant(margin), start.max() + Eigen::Vector3f::Constant(margin));
 }
 
 }  // namespace
@@ -74,6 +88,7 @@ RunFraming frameRun(const std::string& sceneArgument, const SimulationOptions& s
           framing.kinds |= kindsIn(world);
         };
         framing.bounds = buildDrawList(world, draw).bounds;
+        const Eigen::AlignedBox3f reach = reachOf(framing.bounds);
         measure();
         for (long i = 1; i <= steps; ++i) {
           throwIfInterrupted();
@@ -82,7 +97,7 @@ RunFraming frameRun(const std::string& sceneArgument, const SimulationOptions& s
           measure();
           if (i % every == 0 || i == steps) {
             const Eigen::AlignedBox3f frame = buildDrawList(world, draw).bounds;
-            if (frame.min().allFinite() && frame.max().allFinite()) framing.bounds.extend(frame);
+            if (frame.min().allFinite() && frame.max().allFinite()) framing.bounds.extend(frame.intersection(reach));
           }
         }
         return framing;

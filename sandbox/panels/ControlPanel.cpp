@@ -27,7 +27,7 @@ bool nameCombo(const char* label, std::string& current, const std::vector<std::s
 
 void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vector<std::string>& sceneIds,
                       const std::vector<std::string>& solverNames, float x, float y, float width, float height,
-                      const std::function<void()>& more) {
+                      const std::function<void()>& history, const std::function<void()>& more) {
   ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
   // The scroll bar always there: the panel keeps its layout as lines come and go (a
@@ -55,6 +55,7 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   ImGui::SliderFloat("speed", &c.speed, 0.05f, 8.0f, "%.2f x real time", ImGuiSliderFlags_Logarithmic);
   if (status.behind) ImGui::TextColored(ImVec4(0.75f, 0.35f, 0.0f, 1.0f), "slower than that: the steps take too long");
   if (!status.recording.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1.0f), "recording to %s (V stops)", status.recording.c_str());
+  if (history) history();
 
   ImGui::Separator();
   ImGui::TextUnformatted("Solver (applies from the next step)");
@@ -87,8 +88,8 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   ImGui::SameLine();
   ImGui::Checkbox("constraint values", &c.draw.constraintLabels);
   ImGui::Checkbox("overlay", &c.draw.overlay);
-  ImGui::TextWrapped("drag: %s, on a body: grab it; wheel: zoom; space: play; S: step; R: restart; V: record; "
-                     "L: reload the scene file",
+  ImGui::TextWrapped("drag: %s, on a body: grab it; wheel: zoom; space: play; S: step; B: step back; R: restart; "
+                     "V: record; L: reload the scene file",
                      status.dimension == 3 ? "orbit, right drag: pan" : "pan");
   if (more) more();
   ImGui::End();

@@ -41,10 +41,10 @@ struct ViewStatus {
   std::string recording;  // where the window is being recorded to, when it is
 };
 
-// In a window of its own filling the rectangle (the window's side bar), with `more`
-// drawn below (the plots over time, the history).
+// In a window of its own filling the rectangle (the window's side bar), with `history`
+// drawn under the playback buttons and `more` at the end (the plots over time).
 void drawControlPanel(ViewControls& controls, const ViewStatus& status, const std::vector<std::string>& sceneIds,
                       const std::vector<std::string>& solverNames, float x, float y, float width, float height,
-                      const std::function<void()>& more);
+                      const std::function<void()>& history, const std::function<void()>& more);
 
 }  // namespace tether::sandbox

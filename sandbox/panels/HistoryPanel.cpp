@@ -8,28 +8,26 @@ namespace tether::sandbox {
 
 HistoryRequest drawHistoryPanel(const HistoryStatus& status) {
   HistoryRequest request;
-  if (!ImGui::CollapsingHeader("History", ImGuiTreeNodeFlags_DefaultOpen)) return request;
-  if (status.oldestStep < 0) {
-    ImGui::TextDisabled("(no steps kept)");
-    return request;
-  }
+  if (status.oldestStep < 0) return request;
   ImGui::BeginDisabled(status.insideStep);
   const bool canGoBack = status.currentStep > status.oldestStep && status.currentStep - 1 <= status.newestStep;
   ImGui::BeginDisabled(!canGoBack);
-  if (ImGui::Button("Step back (B)")) request.restoreStep = status.currentStep - 1;
+  if (ImGui::Button("Back")) request.restoreStep = status.currentStep - 1;
   ImGui::EndDisabled();
+  ImGui::SameLine();
   // The slider scrubs the kept steps; the world follows it (paused) as it moves.
   int step = int(std::clamp(status.currentStep, status.oldestStep, status.newestStep));
-  ImGui::SetNextItemWidth(-1.0f);
-  if (ImGui::SliderInt("##history step", &step, int(status.oldestStep), int(status.newestStep), "step %d") &&
+  if (ImGui::SliderInt("history", &step, int(status.oldestStep), int(status.newestStep), "step %d") &&
       long(step) != status.currentStep) {
     request.restoreStep = step;
   }
   ImGui::EndDisabled();
   if (status.insideStep) ImGui::TextWrapped("inside a step: finish it (Step frame) to go back");
-  ImGui::TextDisabled("kept steps %ld to %ld, %.1f of %.0f MB", status.oldestStep, status.newestStep,
+  ImGui::TextDisabled("kept: steps %ld to %ld, %.1f of %.0f MB", status.oldestStep, status.newestStep,
                       double(status.bytes) / (1 << 20), double(status.budget) / (1 << 20));
-  ImGui::TextWrapped("play from an earlier step: the same run again, bit for bit (or change the solver first)");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Play from an earlier step: the same run again, bit for bit (or change a setting first)");
+  }
   return request;
 }
 

@@ -20,7 +20,8 @@ struct HistoryRequest {
   long restoreStep = -1;  // a kept step to go back (or forward) to; -1: none
 };
 
-// Inside the current ImGui window (the side bar), as a collapsing section.
+// Inside the current ImGui window (the side bar), under the playback buttons: a step
+// back button and the slider on one line, what is kept on the next.
 HistoryRequest drawHistoryPanel(const HistoryStatus& status);
 
 }  // namespace tether::sandbox

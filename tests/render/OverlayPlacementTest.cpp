@@ -112,6 +112,21 @@ struct SceneCheck {
   long bodyFrames = 0;  // bodies checked, summed over the steps
 };
 
+// Whether every point is inside the bounds the run was framed on (to a hundredth of
+// their size). Outside them is only a body a run that blew up threw away: the framing
+// does not follow it out of sight (FrameView.cpp: reachOf).
+bool insideFraming(const std::vector<Eigen::Vector3f>& points, const Eigen::AlignedBox3f& framed) {
+  const Eigen::Vector3f slack = Eigen::Vector3f::Constant(0.01f * framed.sizes().norm() + 1e-4f);
+  const Eigen::AlignedBox3f grown(framed.min() - slack, framed.max() + slack);
+  for (const Eigen::Vector3f& p : points) {
+    if (!grown.contains(p)) return false;
+  }
+  return true;
+}
+
+// Runs whose bodies leave the framing must be runs that blew up.
+constexpr double blownUpError = 1.0;  // metres of joint error
+
 template <int D>
 SceneCheck checkRun(const std::string& id, World<D>& world, const SceneInfo& info, FrameSize size) {
   DrawOptions draw;
@@ -128,12 +143,17 @@ SceneCheck checkRun(const std::string& id, World<D>& world, const SceneInfo& inf
   EXPECT_FALSE(layout.scene.intersects(layout.overlay)) << where;
   EXPECT_FALSE(layout.scene.intersects(layout.legend)) << where;
   SceneCheck check;
+  long runaways = 0;
   for (long step = 0; step <= steps; ++step) {
     if (step > 0) world.step();
     for (const Body<D>& body : world.bodies()) {
       if (body.helper) continue;
       const std::vector<Eigen::Vector3f> points = shapePoints(body);
       if (points.empty()) continue;
+      if (!insideFraming(points, picture.framing.bounds)) {
+        ++runaways;
+        continue;
+      }
       const render::PixelRect extent = projectedExtent(points, picture.view.camera, size.width, size.height);
       ++check.bodyFrames;
       const bool clear = !extent.intersects(layout.overlay) && !extent.intersects(layout.legend);
@@ -143,6 +163,10 @@ SceneCheck checkRun(const std::string& id, World<D>& world, const SceneInfo& inf
                          << layout.legend.top;
       if (!clear) return check;  // one message per scene and size
     }
+  }
+  if (runaways > 0) {
+    EXPECT_GT(picture.framing.largestError, blownUpError)
+        << where << ": " << runaways << " bodies left the framing of a run that did not blow up";
   }
   check.steps = steps;
   return check;
@@ -192,6 +216,15 @@ TEST(OverlayPlacement, RenderedWithoutTextTheStripsShowNoBody) {
           for (long step = 0; step <= steps; ++step) {
             if (step > 0) world.step();
             if (step != 0 && step != steps / 2 && step != steps) continue;
+            // A body thrown out of the framing by a blow-up leaves the frame through the strips.
+            bool runaway = false;
+            for (const auto& body : world.bodies()) {
+              if (!body.helper && !insideFraming(shapePoints(body), picture.framing.bounds)) runaway = true;
+            }
+            if (runaway) {
+              EXPECT_GT(picture.framing.largestError, blownUpError) << id << ", step " << step;
+              continue;
+            }
             render::DrawList list = buildDrawList(world, picture.draw);
             list.overlayLines.clear();
             list.legend.visible = false;

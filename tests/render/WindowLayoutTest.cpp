@@ -83,13 +83,22 @@ TEST(WindowLayout, NoBodyOfABuiltInSceneIsDrawnUnderAPanel) {
           [&](auto& world) {
             DrawOptions draw;
             const long steps = framingSteps(SimulationOptions{}, scene.info, world.settings().dt, 0);
-            const FrameView view = frameView(scene.info.camera, boundsOverRun(id, SimulationOptions{}, steps, 1, draw),
-                                             scene.info.dimension, int(layout.scene.width()), int(layout.scene.height()));
-            long outside = 0, checked = 0;
+            const RunFraming framing = frameRun(id, SimulationOptions{}, steps, 1, draw);
+            const FrameView view = frameView(scene.info.camera, framing.bounds, scene.info.dimension,
+                                             int(layout.scene.width()), int(layout.scene.height()));
+            // Within the bounds the run was framed on (a hundredth of their size of slack);
+            // outside them only what a run that blew up threw away (FrameView.cpp: reachOf).
+            const Eigen::Vector3f slack = Eigen::Vector3f::Constant(0.01f * framing.bounds.sizes().norm() + 1e-4f);
+            const Eigen::AlignedBox3f framed(framing.bounds.min() - slack, framing.bounds.max() + slack);
+            long outside = 0, checked = 0, runaway = 0;
             const long every = std::max(1L, steps / 120);
             for (long step = 0; step <= steps; ++step) {
               if (step % every == 0) {
                 for (const Eigen::Vector3f& p : outline(world, view.camera)) {
+                  if (!framed.contains(p)) {
+                    ++runaway;
+                    continue;
+                  }
                   ++checked;
                   if (!inside(view.camera, layout.scene, p)) ++outside;
                 }
@@ -98,6 +107,10 @@ TEST(WindowLayout, NoBodyOfABuiltInSceneIsDrawnUnderAPanel) {
             }
             EXPECT_EQ(outside, 0) << id << " at " << width << "x" << height << ": " << outside << " of " << checked
                                   << " points outside the scene's part of the window";
+            if (runaway > 0) {
+              EXPECT_GT(framing.largestError, 1.0) << id << ": " << runaway
+                                                   << " points left the framing of a run that did not blow up";
+            }
           },
           scene.world);
     }

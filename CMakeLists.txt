@@ -33,6 +33,12 @@ target_compile_options(tether_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(TETHER_WERROR)
   target_compile_options(tether_warnings INTERFACE -Werror)
 endif()
+# In a unity build a .cpp file is no longer the main file of its unit, and GCC warns of
+# every class there with a member of an anonymous-namespace type (-Wsubobject-linkage):
+# true of the unit, not of the code.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(tether_warnings INTERFACE -Wno-subobject-linkage)
+endif()
 # GCC 12 reports -Wrestrict on std::string concatenation at -O2 where there is no
 # overlap (GCC bug 105329); the warning is noise there, so only that compiler skips it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12

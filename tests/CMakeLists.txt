@@ -82,7 +82,8 @@ if(TETHER_SANITIZER_SUITE AND NOT TETHER_SANITIZE)
       -DWERROR=${TETHER_WERROR}
       -DSUPPRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt
       -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSanitizerSuite.cmake)
-  set_tests_properties(sanitizers_asan_ubsan PROPERTIES TIMEOUT 1500)
+  # The longest test: started first, so that the rest run beside it.
+  set_tests_properties(sanitizers_asan_ubsan PROPERTIES TIMEOUT 1500 COST 100000)
 endif()
 
 # The scene loader fuzzed for a bounded time (clang's libFuzzer, with ASan and UBSan), in
@@ -98,7 +99,7 @@ if(TETHER_CLANG AND NOT TETHER_SANITIZE)
       -DSECONDS=${TETHER_FUZZ_SECONDS}
       -DWERROR=${TETHER_WERROR}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake)
-  set_tests_properties(fuzz_scene_loader PROPERTIES TIMEOUT 900)
+  set_tests_properties(fuzz_scene_loader PROPERTIES TIMEOUT 900 COST 50000)
 endif()
 
 # Micro-benchmarks (built, not run by ctest; the sanitizer suite leaves them out).

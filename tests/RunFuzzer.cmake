@@ -8,8 +8,9 @@ function(run_step)
   endif()
 endfunction()
 
+# A unity build, as the sanitizer suite's (tests/RunSanitizerSuite.cmake says why).
 run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR} -DCMAKE_BUILD_TYPE=Release
-  -DCMAKE_CXX_COMPILER=${CLANG} -DTETHER_FUZZ=ON -DTETHER_WERROR=${WERROR})
+  -DCMAKE_CXX_COMPILER=${CLANG} -DTETHER_FUZZ=ON -DCMAKE_UNITY_BUILD=ON -DTETHER_WERROR=${WERROR})
 run_step(${CMAKE_COMMAND} --build ${BINARY_DIR} -j 2 --target fuzz_scene_loader)
 
 set(corpus ${BINARY_DIR}/corpus)

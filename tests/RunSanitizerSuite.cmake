@@ -12,10 +12,13 @@ function(run_step)
 endfunction()
 
 # Without the Python module: an ASan-built extension cannot load into an uninstrumented
-# Python interpreter.
+# Python interpreter. A unity build (sources compiled eight to a unit): this build is
+# always made from nothing, and it halves the time the headers take (Eigen, JSON, CLI11);
+# the project's own build compiles every file on its own, so a file missing an include
+# is still caught there.
 run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}
   -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DTETHER_SANITIZE=ON -DTETHER_SANITIZER_SUITE=OFF -DTETHER_BUILD_BENCHMARKS=OFF
-  -DTETHER_PYTHON=OFF
+  -DTETHER_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON
   -DTETHER_WERROR=${WERROR})
 run_step(${CMAKE_COMMAND} --build ${BINARY_DIR} -j 2)
 run_step(${CMAKE_CTEST_COMMAND} --test-dir ${BINARY_DIR} --output-on-failure -j 2)

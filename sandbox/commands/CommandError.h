@@ -20,6 +20,9 @@ class CommandError : public std::runtime_error {
   int exitStatus_;
 };
 
+// A command-line usage error (exit status 2): a bad option, a value out of range.
+[[noreturn]] inline void usage(const std::string& message) { throw CommandError(message, exitUsage); }
+
 // "reason" for the current errno, for file errors.
 std::string systemErrorText();
 

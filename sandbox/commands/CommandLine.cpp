@@ -16,8 +16,6 @@ namespace tether::sandbox {
 
 namespace {
 
-[[noreturn]] void usage(const std::string& message) { throw CommandError(message, exitUsage); }
-
 // --- the raw options, as CLI11 fills them ---------------------------------------------------
 
 struct RawSimulation {

@@ -15,7 +15,6 @@ namespace tether::sandbox {
 namespace {
 constexpr long maxSteps = 1'000'000'000'000L;
 
-[[noreturn]] void usage(const std::string& message) { throw CommandError(message, exitUsage); }
 
 void checkRange(const std::optional<double>& value, const char* option, double lo, double hi, bool openBelow = false) {
   if (!value) return;

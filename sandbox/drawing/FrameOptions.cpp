@@ -8,7 +8,6 @@ namespace {
 
 constexpr int maxFrameSide = 4096;  // 4x multisampled, a 4096x4096 frame takes 512 MB
 
-[[noreturn]] void usage(const std::string& message) { throw CommandError(message, exitUsage); }
 
 // "1280x720" -> 1280, 720; false unless both are whole numbers from 16 to maxFrameSide.
 bool parseSize(const std::string& text, int& width, int& height) {

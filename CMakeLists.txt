@@ -21,6 +21,13 @@ else()
   set(tether_werror_default OFF)
 endif()
 option(TETHER_WERROR "Treat compiler warnings as errors" ${tether_werror_default})
+# CI builds from nothing every time, so it compiles the sources eight to a unit (a unity
+# build: 3 minutes instead of 8 on two cores, most of it parsing Eigen, JSON and CLI11
+# once per unit instead of once per file). Everywhere else each file is compiled on its
+# own, as a student editing one file wants, and which also catches a missing include.
+if(DEFINED ENV{CI} AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 option(TETHER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TETHER_SANITIZER_SUITE "Add a test that builds and runs the suite under ASan+UBSan" ON)
 option(TETHER_BUILD_TESTS "Build the test suite" ON)

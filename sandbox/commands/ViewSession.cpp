@@ -86,15 +86,25 @@ GrabSettings grabSettingsFor(const Body<D>& body) {
 }
 
 // Draws text into ImGui's background list as the text layer does for a frame of the tile's
-// size, then moves what it drew to the tile: the tile's text is the snapshot's.
+// size, then moves what it drew to the tile, its clip rectangles (the strips, the scene)
+// too: the tile's text is the snapshot's.
 template <typename Draw>
 void drawInTile(const PixelRect& tile, Draw&& draw) {
   ImDrawList* background = ImGui::GetBackgroundDrawList();
-  const int first = background->VtxBuffer.Size;
+  // A callback command (it only resets the render state) ends what came before, so that
+  // nothing drawn for this tile merges into another tile's commands.
+  background->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  const int firstCommand = background->CmdBuffer.Size - 1, firstVertex = background->VtxBuffer.Size;
+  const ImVec4 screen = background->CmdBuffer[firstCommand - 1].ClipRect;  // the unclipped rectangle
   draw(background);
-  for (int i = first; i < background->VtxBuffer.Size; ++i) {
+  for (int i = firstVertex; i < background->VtxBuffer.Size; ++i) {
     background->VtxBuffer[i].pos.x += tile.left;
     background->VtxBuffer[i].pos.y += tile.top;
+  }
+  for (int c = firstCommand; c < background->CmdBuffer.Size; ++c) {
+    ImVec4& clip = background->CmdBuffer[c].ClipRect;
+    if (clip.x == screen.x && clip.y == screen.y && clip.z == screen.z && clip.w == screen.w) continue;
+    clip = ImVec4(clip.x + tile.left, clip.y + tile.top, clip.z + tile.left, clip.w + tile.top);
   }
 }
 

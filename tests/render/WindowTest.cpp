@@ -186,6 +186,29 @@ TEST_F(WindowTest, TheMouseGrabsABodyAndDragsIt) {
   EXPECT_NEAR(py, cy + 80, 6.0f);
 }
 
+// Side by side in the window: four solvers in two rows of two, each tile with its own
+// overlay (its solver, its error) in its top strip: dark text in the top band of every
+// quarter of the scene's part.
+TEST_F(WindowTest, EveryTileCarriesItsOverlay) {
+  const fs::path shot = dir_ / "tiles.png";
+  ASSERT_EQ(view("crate_bridge --compare gauss-seidel,xpbd,direct,soft-step --exit-after 5 --screenshot " + shot.string()), 0)
+      << readFile(dir_ / "err.txt");
+  const render::Image image = render::decodePng(readFile(shot), shot.string());
+  const ViewLayout layout = layoutView(1280, 720, render::ImGuiLayer::fontPixelsFor(720), true, false);
+  const float halfWidth = 0.5f * layout.scene.width(), halfHeight = 0.5f * layout.scene.height();
+  for (int tile = 0; tile < 4; ++tile) {
+    const float left = layout.scene.left + float(tile % 2) * halfWidth, top = layout.scene.top + float(tile / 2) * halfHeight;
+    long dark = 0;
+    for (int y = int(top); y < int(top + 0.25f * halfHeight); ++y) {
+      for (int x = int(left); x < int(left + 0.8f * halfWidth); ++x) {
+        const std::uint8_t* p = image.rgba.data() + (size_t(y) * size_t(image.width) + size_t(x)) * 4;
+        if (p[0] < 80 && p[1] < 80 && p[2] < 80) ++dark;
+      }
+    }
+    EXPECT_GT(dark, 60) << "tile " << tile + 1 << " shows no overlay text (its strip is blank: 0 dark pixels)";
+  }
+}
+
 // Scripted keys: space pauses at the first frame, V records frames 3 to 12 and stops;
 // paused, every recorded frame is the same picture.
 TEST_F(WindowTest, ScriptedKeysPauseAndRecord) {

@@ -41,7 +41,7 @@ struct Snapshot {
 Snapshot takeSnapshot(const SnapshotPlan& plan);
 
 // The frame of a world as it is now, between steps or inside one, framed like every
-// picture of its scene: on the whole run of SCENE under these options (boundsOverRun
+// picture of its scene: on the whole run of SCENE under these options (pictureOfRun
 // over framingSteps). With settings.solverPanel, the solver panel is drawn from lab,
 // attached to the world before the step shown began. Throws CommandError.
 template <int D>

@@ -121,11 +121,6 @@ template RunPicture pictureOfRun<2>(const std::string&, const SimulationOptions&
 template RunPicture pictureOfRun<3>(const std::string&, const SimulationOptions&, long, long, const World<3>&,
                                     const SceneInfo&, const DrawOptions&, int, int);
 
-Eigen::AlignedBox3f boundsOverRun(const std::string& sceneArgument, const SimulationOptions& simulation, long steps,
-                                  long every, const DrawOptions& draw) {
-  return frameRun(sceneArgument, simulation, steps, every, draw).bounds;
-}
-
 long framingSteps(const SimulationOptions& simulation, const SceneInfo& info, double dt, long atLeast) {
   SimulationOptions sceneDuration = simulation;
   sceneDuration.steps.reset();

@@ -65,10 +65,6 @@ template <int D>
 RunPicture pictureOfRun(const std::string& scene, const SimulationOptions& simulation, long steps, long every,
                         const World<D>& world, const SceneInfo& info, const DrawOptions& draw, int width, int height);
 
-// frameRun's bounds alone.
-Eigen::AlignedBox3f boundsOverRun(const std::string& scene, const SimulationOptions& simulation, long steps,
-                                  long every, const DrawOptions& draw);
-
 // The steps the framing pass covers: the scene's duration (else 10 s), or more when
 // the command runs longer.
 long framingSteps(const SimulationOptions& simulation, const SceneInfo& info, double dt, long atLeast);

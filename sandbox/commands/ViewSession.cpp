@@ -147,7 +147,6 @@ struct ViewSession::State {
   TimePlots plots;
   FrameView view;
   bool needsFraming = true;
-  float framedAspect = 16.0f / 9.0f;  // of the framed bounds: how tiles are placed
   render::TextNeeds framedNeeds;      // the text strips the view was framed clear of
   Eigen::AlignedBox3f framedBounds;   // what the view was framed on
   bool needsRefit = false;            // the text's strips changed: the same bounds framed clear of them
@@ -503,13 +502,10 @@ struct ViewSession::State {
     }
     if (needsRefit) {
       needsRefit = false;
-      const Eigen::Vector3f size =
-          framedBounds.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Ones()) : Eigen::Vector3f(framedBounds.sizes());
-      framedAspect = std::clamp(size.x() / std::max(size.y(), 1e-6f), 0.1f, 10.0f);
       const render::DrawList list =
           std::visit([&](const auto& world) { return buildDrawList(world, paneDraw(panes.front())); }, panes.front().scene->world);
       framedNeeds = render::textNeedsOf(list);
-      const std::vector<PixelRect> tiles = tilesOf(scene, panes.size(), framedAspect, framedNeeds);
+      const std::vector<PixelRect> tiles = tilesOf(scene, panes.size(), sceneAspect(framedBounds), framedNeeds);
       view = frameView(panes.front().scene->info.camera, framedBounds, list, int(tiles.front().width()),
                        int(tiles.front().height()));
     }
@@ -678,13 +674,13 @@ struct ViewSession::State {
         continue;
       }
       const ViewLayout layout = layoutView(width, height, window.fontPixels(), !dock.folded, plan.hideUi);
-      std::vector<PixelRect> tiles = tilesOf(layout.scene, panes.size(), framedAspect, framedNeeds);
+      std::vector<PixelRect> tiles = tilesOf(layout.scene, panes.size(), sceneAspect(framedBounds), framedNeeds);
       // Last frame's requests first, then the step, then the panels show the result.
       handleKeys(input);
       handleMouse(input, tiles);
       if (frame % 30 == 0) reloadIfEdited(false);
       act(layout.scene);
-      tiles = tilesOf(layout.scene, panes.size(), framedAspect, framedNeeds);  // framed again, or a new scene
+      tiles = tilesOf(layout.scene, panes.size(), sceneAspect(framedBounds), framedNeeds);  // framed again, or a new scene
       advance();
       moveCamera(view.camera, input, tiles.front().height());
       if (!plan.hideUi) drawPanels(layout);

@@ -37,6 +37,11 @@ render::PixelRect TileGrid::tile(int index) const {
   return {left, top, left + float(tileWidth), top + float(tileHeight)};
 }
 
+float sceneAspect(const Eigen::AlignedBox3f& bounds) {
+  const Eigen::Vector3f size = bounds.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Ones()) : Eigen::Vector3f(bounds.sizes());
+  return std::clamp(size.x() / std::max(size.y(), 1e-6f), 0.1f, 10.0f);
+}
+
 TileGrid tileGrid(int count, int width, int height, float sceneAspect, const render::TextNeeds& needs) {
   if (count <= 1) return gridOf(1, 1, width, height);
   if (count > 2) return gridOf(2, 2, width, height);
@@ -112,9 +117,7 @@ void SolverTiles::frameRuns(long steps, long every) {
   const render::TextNeeds needs = std::visit(
       [&](const auto& world) { return render::textNeedsOf(buildDrawList(world, tileSettings_.draw)); },
       scenes_.front().world);
-  const Eigen::Vector3f size = framing.bounds.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Ones()) : Eigen::Vector3f(framing.bounds.sizes());
-  const float aspect = std::clamp(size.x() / std::max(size.y(), 1e-6f), 0.1f, 10.0f);
-  grid_ = tileGrid(int(scenes_.size()), settings_.width, settings_.height, aspect, needs);
+  grid_ = tileGrid(int(scenes_.size()), settings_.width, settings_.height, sceneAspect(framing.bounds), needs);
   tileSettings_.width = grid_.tileWidth;
   tileSettings_.height = grid_.tileHeight;
   view_ = frameView(info().camera, framing.bounds, info().dimension,

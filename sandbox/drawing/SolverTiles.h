@@ -29,6 +29,10 @@ struct TileGrid {
   render::PixelRect tile(int index) const;
 };
 
+// A scene's aspect, width over height of the bounds it is framed on (1 when there are
+// none), kept within 1:10 and 10:1: what decides how tiles are placed.
+float sceneAspect(const Eigen::AlignedBox3f& bounds);
+
 // Two tiles side by side or one above the other, whichever shows a scene of this aspect
 // (width over height) larger with the text's strips; three or four in two rows of two.
 TileGrid tileGrid(int count, int width, int height, float sceneAspect, const render::TextNeeds& needs);

@@ -33,7 +33,9 @@ tether_test_suite(physics_tests
   physics/TerrainTest.cpp
   physics/GrabTest.cpp
   physics/HistoryTest.cpp
+  physics/FinalStatesTest.cpp
 )
+target_compile_definitions(physics_tests PRIVATE TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Scene files: what loads, and the message for everything that must not.
 tether_test_suite(scene_tests

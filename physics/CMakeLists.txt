@@ -4,11 +4,13 @@ add_library(tether_physics
   body/Shape.cpp
   constraints/BallSocketConstraint.cpp
   constraints/HingeConstraint.cpp
+  solvers/ConstraintMatrix.cpp
   solvers/DirectSolver.cpp
   solvers/ExactRowSolve.cpp
   solvers/GaussSeidelSolver.cpp
   solvers/JacobiSolver.cpp
   solvers/SoftStepSolver.cpp
+  solvers/TreeElimination.cpp
   solvers/TutorialSolver.cpp
   solvers/XpbdSolver.cpp
   solvers/SolverFactory.cpp

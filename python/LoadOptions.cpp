@@ -57,6 +57,7 @@ const std::map<std::string, Reader>& settingReaders() {
       {"position_iterations",
        [](auto& f, auto& v, auto& o) { o.positionIterations = int(wholeNumber(f, "position_iterations", v)); }},
       {"accumulate", [](auto& f, auto& v, auto& o) { o.accumulate = flag(f, "accumulate", v); }},
+      {"project_positions", [](auto& f, auto& v, auto& o) { o.projectPositions = flag(f, "project_positions", v); }},
       {"order", [](auto& f, auto& v, auto& o) { o.order = text(f, "order", v); }},
       {"seed",
        [](auto& f, auto& v, auto& o) {

@@ -3,7 +3,7 @@
 // tether.compare, read into the sandbox's SimulationOptions: the command line's run
 // options with _ for - and Python types,
 //   solver (str), dt (s), iterations, substeps, beta, warm_start (bool),
-//   stabilisation (str), position_iterations, accumulate (bool), order (str), seed,
+//   stabilisation (str), position_iterations, accumulate (bool), project_positions (bool), order (str), seed,
 //   relaxation, hertz, damping_ratio, compliance (m/N)
 // and, for how long a comparison runs, steps or time (s). None means "not given".
 // The values are checked where the command line's are (overriddenSettings).

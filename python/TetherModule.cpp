@@ -127,6 +127,7 @@ py::dict settingsDict(const PythonWorld& world) {
   settings["stabilisation"] = s.stabilisation;
   settings["position_iterations"] = s.positionIterations;
   settings["accumulate"] = s.accumulate;
+  settings["project_positions"] = s.projectPositions;
   settings["order"] = s.order;
   settings["seed"] = s.seed;
   settings["relaxation"] = s.relaxation;
@@ -192,6 +193,7 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     stabilisation        'baumgarte', 'none' or 'position'
     position_iterations  position projection's iterations
     accumulate           clamp the accumulated impulse (True) or each increment
+    project_positions    direct: Newton steps onto C(x) = 0 after the positions move
     order                Gauss-Seidel's row order: 'forward', 'reverse' or 'shuffled'
     seed                 the shuffled order's seed
     relaxation           Jacobi's omega, 0 to 2

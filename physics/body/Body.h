@@ -70,10 +70,27 @@ struct Body {
   }
 
   // A point given in the body frame, relative to the centre of mass, in world axes.
-  Vec arm(const Vec& localPoint) const { return S::rotate(rotation, localPoint); }
+  // In 2D the cosine and sine of the angle are kept from the last call while the angle
+  // stays the same: every row on the body turns its anchor by the same angle.
+  Vec arm(const Vec& localPoint) const {
+    if constexpr (D == 2) {
+      if (!(rotation == trigAngle_)) {
+        trigCos_ = std::cos(rotation);
+        trigSin_ = std::sin(rotation);
+        trigAngle_ = rotation;
+      }
+      return Vec(trigCos_ * localPoint.x() - trigSin_ * localPoint.y(), trigSin_ * localPoint.x() + trigCos_ * localPoint.y());
+    } else {
+      return S::rotate(rotation, localPoint);
+    }
+  }
   Vec worldPoint(const Vec& localPoint) const { return position + arm(localPoint); }
   // The inverse: a world point in the body frame.
   Vec localPoint(const Vec& worldPoint) const { return S::inverseRotate(rotation, Vec(worldPoint - position)); }
+
+ private:
+  // arm()'s cosine and sine of trigAngle_ (2D); a cache, not part of the body's state.
+  mutable double trigAngle_ = 0.0, trigCos_ = 1.0, trigSin_ = 0.0;
 };
 
 }  // namespace tether

@@ -141,6 +141,7 @@ class SceneBuilder {
       }
       s.positionIterations = solver.integer("position_iterations", 0, maxPositionIterations).value_or(s.positionIterations);
       s.accumulate = solver.boolean("accumulate").value_or(s.accumulate);
+      s.projectPositions = solver.boolean("project_positions").value_or(s.projectPositions);
       if (auto order = solver.string("order")) {
         if (*order != "forward" && *order != "reverse" && *order != "shuffled") {
           solver.failValue("order", "\"forward\", \"reverse\" or \"shuffled\"", *order);

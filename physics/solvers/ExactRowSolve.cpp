@@ -2,99 +2,73 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tether {
 
-namespace {
-
-// J_i M^-1 J_j^T over the body the two rows share (the body's blocks of each row).
+// The pattern (and its analysis) when the rows join other bodies than last time, then
+// K's values for these rows.
 template <int D>
-double coupling(const Row<D>& i, const Row<D>& j, int body) {
-  using S = Space<D>;
-  double sum = 0.0;
-  if (i.bodyA == body) {
-    if (j.bodyA == body) sum += i.linearA.dot(j.velocityPerImpulseA) + S::dot(i.angularA, j.angularVelocityPerImpulseA);
-    if (j.bodyB == body) sum += i.linearA.dot(j.velocityPerImpulseB) + S::dot(i.angularA, j.angularVelocityPerImpulseB);
-  }
-  if (i.bodyB == body) {
-    if (j.bodyA == body) sum += i.linearB.dot(j.velocityPerImpulseA) + S::dot(i.angularB, j.angularVelocityPerImpulseA);
-    if (j.bodyB == body) sum += i.linearB.dot(j.velocityPerImpulseB) + S::dot(i.angularB, j.angularVelocityPerImpulseB);
-  }
-  return sum;
-}
-
-}  // namespace
-
-template <int D>
-void ExactRowSolve<D>::assemble(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
-  rowsOfBody_.resize(bodies.size());
-  for (auto& list : rowsOfBody_) list.clear();
-  for (size_t r = 0; r < rows.size(); ++r) {
-    for (int body : {rows[r].bodyA, rows[r].bodyB}) {
-      if (!bodies[size_t(body)].isStatic()) rowsOfBody_[size_t(body)].push_back(int(r));
+void ExactRowSolve<D>::prepareMatrix(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
+  if (K_.updatePattern(rows, bodies) || !analysed_) {
+    const size_t n = rows.size();
+    if (!K_.treeOrder().empty()) tree_.analyse(K_.columnStart(), K_.rowIndex(), K_.treeOrder());
+    // The sparse path's matrix has the same pattern (lower triangle, CSC).
+    sparseK_.resize(Eigen::Index(n), Eigen::Index(n));
+    std::vector<Eigen::Triplet<double>> pattern;
+    pattern.reserve(K_.rowIndex().size());
+    for (size_t j = 0; j < n; ++j) {
+      for (int e = K_.columnStart()[j]; e < K_.columnStart()[j + 1]; ++e) pattern.emplace_back(K_.rowIndex()[size_t(e)], int(j), 1.0);
     }
+    sparseK_.setFromTriplets(pattern.begin(), pattern.end());
+    sparseK_.makeCompressed();
+    if (!sparse_) sparse_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+    sparse_->analyzePattern(sparseK_);
+    for (auto* v : {&residual_, &lower_, &upper_, &start_, &rhs_, &delta_, &fixedDelta_, &product_}) v->resize(n);
+    fixed_.resize(n);
+    system_.resize(K_.values().size());
+    sparseRhs_.resize(Eigen::Index(n));
+    sparseSolution_.resize(Eigen::Index(n));
+    analysed_ = true;
   }
-  triplets_.clear();
-  for (size_t b = 0; b < rowsOfBody_.size(); ++b) {
-    for (int i : rowsOfBody_[b]) {
-      for (int j : rowsOfBody_[b]) {
-        triplets_.emplace_back(i, j, coupling(rows[size_t(i)], rows[size_t(j)], int(b)));
-      }
-    }
-  }
-  // A soft row (spring): J v + b + gamma lambda = 0 puts gamma on K's diagonal.
-  // Friction rows get a touch of it too (1e-6 of their own K): two contact points of the
-  // same pair of bodies have friction rows with the same J, a K with no unique answer,
-  // and the regularised solve shares the friction equally instead of picking opposite
-  // extremes at the cone.
-  for (size_t r = 0; r < rows.size(); ++r) {
-    if (rows[r].softness != 0.0) triplets_.emplace_back(int(r), int(r), rows[r].softness);
-    if (rows[r].frictionNormalOffset != 0 && rows[r].effectiveMass > 0.0) {
-      triplets_.emplace_back(int(r), int(r), 1e-6 / rows[r].effectiveMass);
-    }
-  }
-  K_.resize(Eigen::Index(rows.size()), Eigen::Index(rows.size()));
-  K_.setFromTriplets(triplets_.begin(), triplets_.end());  // duplicates (two shared bodies) are summed
+  K_.assemble(rows);
 }
 
 template <int D>
 bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<D>> bodies, std::vector<double>& lambda) {
-  const Eigen::Index n = Eigen::Index(rows.size());
-  lambda.resize(rows.size());
-  for (size_t r = 0; r < rows.size(); ++r) lambda[r] = rows[r].lambda;
+  const size_t n = rows.size();
+  lambda.resize(n);
+  for (size_t r = 0; r < n; ++r) lambda[r] = rows[r].lambda;
   if (n == 0) return true;
-  assemble(rows, bodies);
+  prepareMatrix(rows, bodies);
 
   // r = J v + b for every row, from the velocities as they are now.
-  Eigen::VectorXd residual(n);
-  for (Eigen::Index r = 0; r < n; ++r) {
-    residual[r] = rowVelocityError(rows[size_t(r)], jacobianTimesVelocity<D>(rows[size_t(r)], bodies));
+  bool hasFriction = false;
+  for (size_t r = 0; r < n; ++r) {
+    residual_[r] = rowVelocityError(rows[r], jacobianTimesVelocity<D>(rows[r], bodies));
+    lower_[r] = rows[r].lower;
+    upper_[r] = rows[r].upper;
+    start_[r] = rows[r].lambda;
+    hasFriction = hasFriction || rows[r].frictionNormalOffset != 0;
   }
   // Friction's bounds depend on the normal impulses (|lambda_t| <= mu lambda_n): each
   // pass solves with the bounds fixed from the last pass's normal impulses (the first
   // from the impulses the rows start with), until the normal impulses settle.
-  std::vector<double> lower(rows.size()), upper(rows.size());
-  bool hasFriction = false;
-  for (size_t r = 0; r < rows.size(); ++r) {
-    lower[r] = rows[r].lower;
-    upper[r] = rows[r].upper;
-    hasFriction = hasFriction || rows[r].frictionNormalOffset != 0;
-  }
-  std::vector<double> normalBefore;
   for (int pass = 0; pass < (hasFriction ? 4 : 1); ++pass) {
-    for (size_t r = 0; r < rows.size(); ++r) {
+    for (size_t r = 0; r < n; ++r) {
       if (rows[r].frictionNormalOffset == 0) continue;
       const double limit = rows[r].friction * std::max(lambda[size_t(std::ptrdiff_t(r) + rows[r].frictionNormalOffset)], 0.0);
-      lower[r] = -limit;
-      upper[r] = limit;
+      lower_[r] = -limit;
+      upper_[r] = limit;
     }
-    normalBefore = lambda;
-    for (size_t r = 0; r < rows.size(); ++r) lambda[r] = rows[r].lambda;
-    if (!solveWithBounds(rows, residual, lower, upper, lambda)) return false;
+    normalBefore_ = lambda;
+    for (size_t r = 0; r < n; ++r) lambda[r] = rows[r].lambda;
+    if (!solveWithBounds(rows, start_, lambda)) return false;
+    if (!hasFriction) break;
     double change = 0.0, size = 1e-300;
-    for (size_t r = 0; r < rows.size(); ++r) {
+    for (size_t r = 0; r < n; ++r) {
       if (rows[r].kind != RowKind::AtLeastZero) continue;
-      change = std::max(change, std::abs(lambda[r] - normalBefore[r]));
+      change = std::max(change, std::abs(lambda[r] - normalBefore_[r]));
       size = std::max(size, std::abs(lambda[r]));
     }
     if (change <= 1e-9 * size) break;
@@ -102,79 +76,124 @@ bool ExactRowSolve<D>::solve(std::span<const Row<D>> rows, std::span<const Body<
   return true;
 }
 
-// The box-bounded problem: find delta with lower <= lambda0 + delta <= upper and, for
+template <int D>
+bool ExactRowSolve<D>::solvePositions(std::span<const Row<D>> rows, std::span<const Body<D>> bodies,
+                                      std::vector<double>& delta) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  const size_t n = rows.size();
+  delta.assign(n, 0.0);
+  if (n == 0) return true;
+  prepareMatrix(rows, bodies);
+  for (size_t r = 0; r < n; ++r) {
+    const Row<D>& row = rows[r];
+    start_[r] = 0.0;
+    residual_[r] = row.C;
+    lower_[r] = row.kind == RowKind::AtLeastZero ? 0.0 : -infinity;
+    upper_[r] = row.kind == RowKind::AtMostZero ? 0.0 : infinity;
+    // Motors, springs and friction have no position error to remove.
+    if (setsItsOwnTarget(row) || row.frictionNormalOffset != 0) lower_[r] = upper_[r] = residual_[r] = 0.0;
+  }
+  return solveWithBounds(rows, start_, delta);
+}
+
+// Factors the system the active set leaves (in system_), by the tree or the sparse LDL^T.
+template <int D>
+bool ExactRowSolve<D>::factor() {
+  if (useTree()) return tree_.factor(system_);
+  std::copy(system_.begin(), system_.end(), sparseK_.valuePtr());
+  sparse_->factorize(sparseK_);
+  if (sparse_->info() != Eigen::Success) return false;
+  // A (nearly) zero pivot: K is singular, the rows are redundant (for example a
+  // straight chain pushed along its own line between fixed ends), and an exact
+  // answer does not exist. Say so rather than return an enormous one.
+  const Eigen::VectorXd pivots = sparse_->vectorD().cwiseAbs();
+  return pivots.minCoeff() > 1e-8 * std::max(pivots.maxCoeff(), 1e-300);
+}
+
+template <int D>
+void ExactRowSolve<D>::solveFactored(std::span<const double> b, std::span<double> x) {
+  if (useTree()) {
+    tree_.solve(b, x);
+    return;
+  }
+  for (size_t r = 0; r < b.size(); ++r) sparseRhs_[Eigen::Index(r)] = b[r];
+  sparseSolution_ = sparse_->solve(sparseRhs_);
+  for (size_t r = 0; r < x.size(); ++r) x[r] = sparseSolution_[Eigen::Index(r)];
+}
+
+// The box-bounded problem: find delta with lower <= start + delta <= upper and, for
 // each row, K delta + r = 0 where lambda is inside its bounds, or the sign that holds it
 // at the bound. An active set: free rows are solved, fixed rows sit at a bound.
 template <int D>
-bool ExactRowSolve<D>::solveWithBounds(std::span<const Row<D>> rows, const Eigen::VectorXd& residual,
-                                       const std::vector<double>& lower, const std::vector<double>& upper,
+bool ExactRowSolve<D>::solveWithBounds(std::span<const Row<D>> rows, std::span<const double> start,
                                        std::vector<double>& lambda) {
-  const Eigen::Index n = Eigen::Index(rows.size());
+  const size_t n = rows.size();
+  const std::span<const int> columnStart = K_.columnStart(), rowIndex = K_.rowIndex();
+  const std::span<const double> K = K_.values();
   // A limit that is not violated (a slack rope, a joint inside its limits, a contact not
   // yet touching) starts fixed at lambda = 0: it joins only if the velocities would
   // break it, which also keeps it from making K singular beside a motor or another
   // limit with the same J. So does a friction row with no normal impulse to lean on.
-  std::vector<char> fixed(rows.size(), 0);
-  for (size_t r = 0; r < rows.size(); ++r) {
+  for (size_t r = 0; r < n; ++r) {
     const Row<D>& row = rows[r];
-    if ((row.kind == RowKind::AtLeastZero && row.C >= 0.0) || (row.kind == RowKind::AtMostZero && row.C <= 0.0) ||
-        lower[r] == upper[r]) {
-      fixed[r] = 1;
-      lambda[r] = std::clamp(0.0, lower[r], upper[r]);
-    }
+    fixed_[r] = (row.kind == RowKind::AtLeastZero && row.C >= 0.0) || (row.kind == RowKind::AtMostZero && row.C <= 0.0) ||
+                lower_[r] == upper_[r];
+    if (fixed_[r]) lambda[r] = std::clamp(0.0, lower_[r], upper_[r]);
   }
-  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
   for (int round = 0; round <= 2 * int(n) + 2; ++round) {
     // K_FF delta_F = -(r_F + K_FB delta_B): the fixed rows enter as known impulses,
     // and each fixed row is an identity row of the system.
-    Eigen::SparseMatrix<double> system = K_;
-    Eigen::VectorXd rhs = -residual;
-    for (Eigen::Index c = 0; c < n; ++c) {
-      if (!fixed[size_t(c)]) continue;
-      const double bound = (lambda[size_t(c)] - rows[size_t(c)].lambda);  // delta of the fixed row
-      for (Eigen::SparseMatrix<double>::InnerIterator it(K_, c); it; ++it) rhs[it.row()] -= it.value() * bound;
+    bool anyFixed = false, anyReleasable = false;
+    for (size_t r = 0; r < n; ++r) {
+      fixedDelta_[r] = fixed_[r] ? lambda[r] - start[r] : 0.0;
+      anyFixed = anyFixed || fixed_[r];
+      anyReleasable = anyReleasable || (fixed_[r] && lower_[r] < upper_[r]);
     }
-    for (Eigen::Index k = 0; k < system.outerSize(); ++k) {
-      for (Eigen::SparseMatrix<double>::InnerIterator it(system, k); it; ++it) {
-        if (fixed[size_t(it.row())] || fixed[size_t(it.col())]) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
+    if (anyFixed) {
+      K_.multiply(fixedDelta_, product_);
+      for (size_t r = 0; r < n; ++r) rhs_[r] = -residual_[r] - product_[r];
+    } else {
+      for (size_t r = 0; r < n; ++r) rhs_[r] = -residual_[r];
+    }
+    if (!anyFixed) std::copy(K.begin(), K.end(), system_.begin());
+    for (size_t j = 0; j < n; ++j) {
+      if (anyFixed) {
+        for (int e = columnStart[j]; e < columnStart[j + 1]; ++e) {
+          const size_t i = size_t(rowIndex[size_t(e)]);
+          system_[size_t(e)] = fixed_[i] || fixed_[j] ? (i == j ? 1.0 : 0.0) : K[size_t(e)];
+        }
       }
-    }
-    for (Eigen::Index c = 0; c < n; ++c) {
-      if (fixed[size_t(c)]) rhs[c] = lambda[size_t(c)] - rows[size_t(c)].lambda;
+      if (fixed_[j]) rhs_[j] = fixedDelta_[j];
       // A row with no moving body has an empty column: pin it where it is.
-      if (system.coeff(c, c) == 0.0) {
-        system.coeffRef(c, c) = 1.0;
-        rhs[c] = 0.0;
+      if (system_[size_t(columnStart[j])] == 0.0) {
+        system_[size_t(columnStart[j])] = 1.0;
+        rhs_[j] = 0.0;
       }
     }
-    if (!factor_) factor_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
-    factor_->compute(system);
-    if (factor_->info() != Eigen::Success) return false;
-    // A (nearly) zero pivot: K is singular, the rows are redundant (for example a
-    // straight chain pushed along its own line between fixed ends), and an exact
-    // answer does not exist. Say so rather than return an enormous one.
-    const Eigen::VectorXd pivots = factor_->vectorD().cwiseAbs();
-    if (pivots.minCoeff() <= 1e-8 * std::max(pivots.maxCoeff(), 1e-300)) return false;
-    delta = factor_->solve(rhs);
+    if (!factor()) return false;
+    solveFactored(rhs_, delta_);
 
     bool changed = false;
-    const Eigen::VectorXd after = residual + K_ * delta;  // J v + b once every delta is applied
-    for (size_t r = 0; r < rows.size(); ++r) {
-      const double value = rows[r].lambda + delta[Eigen::Index(r)];
-      if (!fixed[r]) {
-        if (value > upper[r] || value < lower[r]) {
-          fixed[r] = 1;
-          lambda[r] = std::clamp(value, lower[r], upper[r]);
+    // J v + b once every delta is applied, residual + K delta: only a fixed row that may
+    // be freed asks for it.
+    if (anyReleasable) K_.multiply(delta_, product_);
+    for (size_t r = 0; r < n; ++r) {
+      const double value = start[r] + delta_[r];
+      const double after = anyReleasable ? residual_[r] + product_[r] : 0.0;
+      if (!fixed_[r]) {
+        if (value > upper_[r] || value < lower_[r]) {
+          fixed_[r] = 1;
+          lambda[r] = std::clamp(value, lower_[r], upper_[r]);
           changed = true;
         } else {
           lambda[r] = value;
         }
-      } else if (lower[r] < upper[r]) {
+      } else if (lower_[r] < upper_[r]) {
         // At the upper bound the row wants more (J v + b < 0); at the lower, less. Free it
         // when the velocity says otherwise.
-        const bool atUpper = lambda[r] >= upper[r];
-        if ((atUpper && after[Eigen::Index(r)] > 1e-12) || (!atUpper && after[Eigen::Index(r)] < -1e-12)) {
-          fixed[r] = 0;
+        const bool atUpper = lambda[r] >= upper_[r];
+        if ((atUpper && after > 1e-12) || (!atUpper && after < -1e-12)) {
+          fixed_[r] = 0;
           changed = true;
         }
       }

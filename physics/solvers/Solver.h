@@ -16,6 +16,7 @@
 
 #include "physics/constraints/Row.h"
 #include "physics/solvers/Baumgarte.h"
+#include "physics/solvers/PositionIterations.h"
 #include "physics/solvers/SolverSettings.h"
 #include "physics/solvers/TraceSink.h"
 
@@ -71,10 +72,12 @@ class Solver {
     if (!in.empty()) throw std::invalid_argument(std::string("the ") + name() + " solver keeps no state");
   }
 
-  // Nonlinear Gauss-Seidel position iterations after the positions have moved.
+  // Position iterations after the positions have moved (PositionIterations.h): how many,
+  // and one of them. By default nonlinear Gauss-Seidel, with "position" stabilisation.
   virtual int positionIterations(const SolverSettings& settings) const {
     return settings.stabilisation == "position" ? settings.positionIterations : 0;
   }
+  virtual void projectPositions(PositionContext<D>& context) { nonlinearGaussSeidelIteration(context); }
 };
 
 }  // namespace tether

@@ -23,6 +23,9 @@ struct SolverSettings {
   // (no bias; nonlinear Gauss-Seidel position iterations after the positions move).
   std::string stabilisation = "baumgarte";
   int positionIterations = 3;     // with "position" stabilisation
+  // direct: after the positions move, Newton steps that project them onto C(x) = 0 (at
+  // most DirectSolver::maxNewtonSteps of them; off to watch the velocity solve drift)
+  bool projectPositions = true;
   bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment)
   std::string order = "forward";  // gauss-seidel: forward, reverse or shuffled
   unsigned seed = 1;              // gauss-seidel, shuffled order

@@ -1,7 +1,6 @@
 #include "physics/world/World.h"
 
 #include <algorithm>
-#include <array>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -251,41 +250,12 @@ StepPhase World<D>::phaseAfterPositions(int relaxDone, int projectionsDone) cons
   return StepPhase::StoreImpulses;
 }
 
-// One nonlinear Gauss-Seidel position iteration (Box2D 2.4's SolvePositionConstraints):
-// each constraint in turn rebuilds its rows at the poses the constraints before it left,
-// and moves its bodies by the position impulse that removes a fraction of C,
-//   delta = -effectiveMass * positionBeta * C,   x += M^-1 J^T delta,
-// with C limited to a largest correction per iteration, and limits (ropes) corrected
-// only when violated. No velocity changes: the error is removed at the position level.
+// One position iteration of the solver's (PositionIterations.h), over every constraint
+// with rows at the poses as they are now.
 template <int D>
 void World<D>::projectPositions() {
-  using S = Space<D>;
-  constexpr double positionBeta = 0.2;    // b2_baumgarte in Box2D 2.4
-  constexpr double maxCorrection = 0.2;   // b2_maxLinearCorrection, metres
-  std::array<Row<D>, Constraint<D>::maxRows> rows;
-  auto project = [&](const Constraint<D>& constraint) {
-    constraint.buildRows(bodies_, rows.data());
-    for (int j = 0; j < constraint.rowCount(); ++j) {
-      const Row<D>& row = rows[size_t(j)];
-      if ((row.kind == RowKind::AtMostZero && row.C <= 0.0) || (row.kind == RowKind::AtLeastZero && row.C >= 0.0)) continue;
-      // Motors, springs and friction have no position error to remove.
-      if (setsItsOwnTarget(row) || row.frictionNormalOffset != 0) continue;
-      const double C = std::clamp(row.C, -maxCorrection, maxCorrection);
-      const double delta = -row.effectiveMass * positionBeta * C;
-      for (const auto& [index, linear, angular] :
-           {std::tuple{row.bodyA, row.velocityPerImpulseA, row.angularVelocityPerImpulseA},
-            std::tuple{row.bodyB, row.velocityPerImpulseB, row.angularVelocityPerImpulseB}}) {
-        Body<D>& body = bodies_[size_t(index)];
-        body.position += linear * delta;
-        if (body.rotates()) {
-          body.rotation = S::integrate(body.rotation, angular * delta, 1.0);
-          body.updateWorldInertia();
-        }
-      }
-    }
-  };
-  for (const auto& constraint : constraints_) project(*constraint);
-  for (const auto& contact : contacts_) project(*contact);
+  PositionContext<D> context{bodies_, rowOwners_, settings_.solver};
+  solver_->projectPositions(context);
 }
 
 template <int D>
@@ -325,6 +295,9 @@ void World<D>::layOutRows() {
   }
   jointRows_ = total;
   rows_.resize(size_t(total) + contacts_.size() * size_t(D));
+  rowOwners_.clear();
+  for (const auto& constraint : constraints_) rowOwners_.push_back(constraint.get());
+  for (const auto& contact : contacts_) rowOwners_.push_back(contact.get());
   rowsLaidOut_ = true;
 }
 

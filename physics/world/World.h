@@ -158,6 +158,7 @@ class World {
   ExactRowSolve<D> exactSolve_;
   std::vector<double> exactLambda_;
   std::vector<Row<D>> rows_;
+  std::vector<const Constraint<D>*> rowOwners_;  // the constraints with rows, in row order
   bool rowsLaidOut_ = true;
 
   StepPhase phase_ = StepPhase::IntegrateVelocities;

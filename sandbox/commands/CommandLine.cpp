@@ -20,7 +20,7 @@ namespace {
 
 struct RawSimulation {
   SimulationOptions values;
-  std::optional<std::string> warmStart, accumulate;  // on | off
+  std::optional<std::string> warmStart, accumulate, projectPositions;  // on | off
 };
 
 void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
@@ -40,6 +40,9 @@ void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
   command.add_option("--position-iterations", v.positionIterations, "Position iterations (0 to 1000)");
   command.add_option("--accumulate", o.accumulate, "Clamp the accumulated impulse: on or off")
       ->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--project-positions", o.projectPositions,
+                     "Direct solver: Newton steps onto C(x) = 0 after the positions move: on or off")
+      ->check(CLI::IsMember({"on", "off"}));
   command.add_option("--order", v.order, "Gauss-Seidel row order: forward, reverse or shuffled")
       ->check(CLI::IsMember({"forward", "reverse", "shuffled"}));
   command.add_option("--seed", v.seed, "Seed of the shuffled order");
@@ -53,6 +56,7 @@ SimulationOptions checkedSimulation(const RawSimulation& o) {
   SimulationOptions v = o.values;
   if (o.warmStart) v.warmStart = *o.warmStart == "on";
   if (o.accumulate) v.accumulate = *o.accumulate == "on";
+  if (o.projectPositions) v.projectPositions = *o.projectPositions == "on";
   checkSimulationOptions(v);
   return v;
 }

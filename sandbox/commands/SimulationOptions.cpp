@@ -76,6 +76,7 @@ WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const
   solver.stabilisation = o.stabilisation.value_or(solver.stabilisation);
   solver.positionIterations = o.positionIterations.value_or(solver.positionIterations);
   solver.accumulate = o.accumulate.value_or(solver.accumulate);
+  solver.projectPositions = o.projectPositions.value_or(solver.projectPositions);
   solver.order = o.order.value_or(solver.order);
   solver.seed = o.seed.value_or(solver.seed);
   solver.relaxation = o.relaxation.value_or(solver.relaxation);

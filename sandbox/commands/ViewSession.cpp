@@ -177,6 +177,7 @@ struct ViewSession::State {
     simulation.beta = controls.solver.beta;
     simulation.warmStart = controls.solver.warmStart;
     simulation.accumulate = controls.solver.accumulate;
+    simulation.projectPositions = controls.solver.projectPositions;
     simulation.order = controls.solver.order;
     simulation.stabilisation = controls.solver.stabilisation;
     if (!pane.solver.empty()) simulation.solver = pane.solver;

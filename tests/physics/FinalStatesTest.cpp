@@ -114,7 +114,12 @@ std::string hex(std::uint64_t value) {
 
 // Runs whose math changed on purpose since the file was recorded, and why.
 const std::map<std::string, std::string>& changedOnPurpose() {
-  static const std::map<std::string, std::string> changed = {};
+  static const std::map<std::string, std::string> changed = {
+      // Issue 12: K factored along the tree (another elimination order, other round-off)
+      // and Newton steps projecting the positions after every substep.
+      {"direct default", "tree elimination and position projection"},
+      {"direct substeps-4", "tree elimination and position projection"},
+  };
   return changed;
 }
 

@@ -1,0 +1,211 @@
+#include "physics/solvers/ConstraintMatrix.h"
+
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
+namespace tether {
+
+namespace {
+
+// J_i,b M_b^-1 J_j,b^T: row i's Jacobian block on body b (its A or its B side) times
+// row j's M^-1 J^T block on the same body.
+template <int D>
+double coupling(const Row<D>& i, bool iOnA, const Row<D>& j, bool jOnA) {
+  using S = Space<D>;
+  const auto& linear = iOnA ? i.linearA : i.linearB;
+  const auto& angular = iOnA ? i.angularA : i.angularB;
+  const auto& velocity = jOnA ? j.velocityPerImpulseA : j.velocityPerImpulseB;
+  const auto& angularVelocity = jOnA ? j.angularVelocityPerImpulseA : j.angularVelocityPerImpulseB;
+  return linear.dot(velocity) + S::dot(angular, angularVelocity);
+}
+
+}  // namespace
+
+template <int D>
+bool ConstraintMatrix<D>::updatePattern(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
+  const size_t n = rows.size();
+  bool same = rowBodies_.size() == 2 * n;
+  for (size_t r = 0; r < n && same; ++r) {
+    const int a = bodies[size_t(rows[r].bodyA)].isStatic() ? -1 : rows[r].bodyA;
+    const int b = bodies[size_t(rows[r].bodyB)].isStatic() ? -1 : rows[r].bodyB;
+    same = rowBodies_[2 * r] == a && rowBodies_[2 * r + 1] == b;
+  }
+  if (same) return false;
+
+  rowBodies_.resize(2 * n);
+  std::vector<std::vector<int>> rowsOfBody(bodies.size());
+  for (size_t r = 0; r < n; ++r) {
+    const int a = bodies[size_t(rows[r].bodyA)].isStatic() ? -1 : rows[r].bodyA;
+    const int b = bodies[size_t(rows[r].bodyB)].isStatic() ? -1 : rows[r].bodyB;
+    rowBodies_[2 * r] = a;
+    rowBodies_[2 * r + 1] = b;
+    if (a >= 0) rowsOfBody[size_t(a)].push_back(int(r));
+    if (b >= 0 && b != a) rowsOfBody[size_t(b)].push_back(int(r));
+  }
+  // Column j: its diagonal, then every later row sharing a moving body with it.
+  columnStart_.assign(1, 0);
+  rowIndex_.clear();
+  diagonal_.resize(n);
+  std::vector<int> column;
+  for (size_t j = 0; j < n; ++j) {
+    column.clear();
+    for (int body : {rowBodies_[2 * j], rowBodies_[2 * j + 1]}) {
+      if (body < 0) continue;
+      for (int i : rowsOfBody[size_t(body)]) {
+        if (i > int(j)) column.push_back(i);
+      }
+    }
+    std::sort(column.begin(), column.end());
+    column.erase(std::unique(column.begin(), column.end()), column.end());
+    diagonal_[j] = int(rowIndex_.size());
+    rowIndex_.push_back(int(j));
+    rowIndex_.insert(rowIndex_.end(), column.begin(), column.end());
+    columnStart_.push_back(int(rowIndex_.size()));
+  }
+  values_.assign(rowIndex_.size(), 0.0);
+  // The terms of each entry, body by body.
+  couplings_.clear();
+  for (size_t body = 0; body < rowsOfBody.size(); ++body) {
+    const std::vector<int>& list = rowsOfBody[body];
+    for (int j : list) {
+      for (int i : list) {
+        if (i < j) continue;
+        const auto first = rowIndex_.begin() + columnStart_[size_t(j)];
+        const auto last = rowIndex_.begin() + columnStart_[size_t(j) + 1];
+        const int entry = int((i == j ? first : std::lower_bound(first + 1, last, i)) - rowIndex_.begin());
+        // A row with the same body on both sides (a degenerate joint) has a term per side.
+        for (bool iOnA : {true, false}) {
+          for (bool jOnA : {true, false}) {
+            const int bodyOfI = iOnA ? rows[size_t(i)].bodyA : rows[size_t(i)].bodyB;
+            const int bodyOfJ = jOnA ? rows[size_t(j)].bodyA : rows[size_t(j)].bodyB;
+            if (bodyOfI == int(body) && bodyOfJ == int(body)) couplings_.push_back({entry, i, j, iOnA, jOnA});
+          }
+        }
+      }
+    }
+  }
+  findTreeOrder(rows, bodies);
+  return true;
+}
+
+template <int D>
+void ConstraintMatrix<D>::assemble(std::span<const Row<D>> rows) {
+  std::fill(values_.begin(), values_.end(), 0.0);
+  for (const Coupling& c : couplings_) values_[size_t(c.entry)] += coupling(rows[size_t(c.i)], c.iOnA, rows[size_t(c.j)], c.jOnA);
+  // A soft row (spring): J v + b + gamma lambda = 0 puts gamma on K's diagonal.
+  // Friction rows get a touch of it too (1e-6 of their own K): two contact points of the
+  // same pair of bodies have friction rows with the same J, a K with no unique answer,
+  // and the regularised solve shares the friction equally instead of picking opposite
+  // extremes at the cone.
+  for (size_t r = 0; r < rows.size(); ++r) {
+    double& diagonal = values_[size_t(diagonal_[r])];
+    if (rows[r].softness != 0.0) diagonal += rows[r].softness;
+    if (rows[r].frictionNormalOffset != 0 && rows[r].effectiveMass > 0.0) diagonal += 1e-6 / rows[r].effectiveMass;
+  }
+}
+
+template <int D>
+void ConstraintMatrix<D>::multiply(std::span<const double> x, std::span<double> y) const {
+  std::fill(y.begin(), y.end(), 0.0);
+  for (size_t j = 0; j + 1 < columnStart_.size(); ++j) {
+    const int begin = columnStart_[j];
+    y[j] += values_[size_t(begin)] * x[j];
+    for (int e = begin + 1; e < columnStart_[j + 1]; ++e) {
+      const size_t i = size_t(rowIndex_[size_t(e)]);
+      y[i] += values_[size_t(e)] * x[j];
+      y[j] += values_[size_t(e)] * x[i];
+    }
+  }
+}
+
+// The rows' graph: moving bodies are its nodes; the rows that join the same two moving
+// bodies are one edge between them; a row on one moving body (the other static) hangs
+// from that body alone. When this graph is a forest, root each tree at a body and
+// eliminate in post-order: a body's subtrees first (each child's own rows, then the
+// rows joining it to this body), then the rows hanging from this body alone; the rows
+// joining it to its parent come after, from the parent. When a row is eliminated, the
+// rows still left that it shares a body with all act on one body (its parent), so they
+// already share entries with each other: no fill (Baraff, "Linear-time dynamics using
+// Lagrange multipliers", SIGGRAPH 1996, the same argument on K instead of the bigger
+// matrix of bodies and rows).
+template <int D>
+void ConstraintMatrix<D>::findTreeOrder(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
+  treeOrder_.clear();
+  const size_t n = rows.size();
+  std::vector<int> isolated;
+  std::vector<std::vector<int>> hanging(bodies.size());  // rows on one moving body
+  std::vector<std::tuple<int, int, int>> joining;           // (smaller body, larger, row)
+  for (size_t r = 0; r < n; ++r) {
+    const int a = rowBodies_[2 * r], b = rowBodies_[2 * r + 1];
+    if (a < 0 && b < 0) isolated.push_back(int(r));
+    else if (a < 0 || b < 0 || a == b) hanging[size_t(std::max(a, b))].push_back(int(r));
+    else joining.emplace_back(std::min(a, b), std::max(a, b), int(r));
+  }
+  std::sort(joining.begin(), joining.end());
+  // Edges: the runs of joining rows with the same pair of bodies.
+  struct Edge {
+    int a, b, first, last;  // bodies; rows joining[first, last)
+  };
+  std::vector<Edge> edges;
+  for (size_t k = 0; k < joining.size();) {
+    size_t end = k;
+    while (end < joining.size() && std::get<0>(joining[end]) == std::get<0>(joining[k]) &&
+           std::get<1>(joining[end]) == std::get<1>(joining[k])) {
+      ++end;
+    }
+    edges.push_back({std::get<0>(joining[k]), std::get<1>(joining[k]), int(k), int(end)});
+    k = end;
+  }
+  // A forest? (union-find: an edge between bodies already connected closes a loop)
+  std::vector<int> parent(bodies.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int x) {
+    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+    return x;
+  };
+  std::vector<std::vector<int>> edgesOfBody(bodies.size());
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const int ra = root(edges[e].a), rb = root(edges[e].b);
+    if (ra == rb) return;  // a loop: no tree order
+    parent[size_t(ra)] = rb;
+    edgesOfBody[size_t(edges[e].a)].push_back(int(e));
+    edgesOfBody[size_t(edges[e].b)].push_back(int(e));
+  }
+  treeOrder_ = isolated;
+  auto emitEdge = [&](int e) {
+    for (int k = edges[size_t(e)].first; k < edges[size_t(e)].last; ++k) treeOrder_.push_back(std::get<2>(joining[size_t(k)]));
+  };
+  // Depth first from each tree's lowest body, without recursion (chains are long).
+  struct Visit {
+    int body, next, parentEdge;
+  };
+  std::vector<char> visited(bodies.size(), 0);
+  std::vector<Visit> stack;
+  for (size_t start = 0; start < bodies.size(); ++start) {
+    if (visited[start] || (edgesOfBody[start].empty() && hanging[start].empty())) continue;
+    visited[start] = 1;
+    stack.push_back({int(start), 0, -1});
+    while (!stack.empty()) {
+      Visit& top = stack.back();
+      const std::vector<int>& list = edgesOfBody[size_t(top.body)];
+      if (top.next < int(list.size())) {
+        const int e = list[size_t(top.next++)];
+        if (e == top.parentEdge) continue;
+        const int other = edges[size_t(e)].a == top.body ? edges[size_t(e)].b : edges[size_t(e)].a;
+        visited[size_t(other)] = 1;
+        stack.push_back({other, 0, e});
+        continue;
+      }
+      for (int r : hanging[size_t(top.body)]) treeOrder_.push_back(r);
+      const int up = top.parentEdge;
+      stack.pop_back();
+      if (up >= 0) emitEdge(up);
+    }
+  }
+}
+
+template class ConstraintMatrix<2>;
+template class ConstraintMatrix<3>;
+
+}  // namespace tether

@@ -16,6 +16,7 @@ add_library(tether_physics
   solvers/SolverFactory.cpp
   collision/Collide.cpp
   collision/ContactFinder.cpp
+  collision/ContactManager.cpp
   collision/RayCast.cpp
   collision/SegmentChain.cpp
   demos/Grab.cpp

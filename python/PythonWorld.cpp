@@ -304,7 +304,8 @@ int PythonWorld::iterationsDone() const {
     // count left is the previous substep's.
     const StepPhase phase = world.phase();
     const bool beforeTheSolve =
-        phase == StepPhase::IntegrateVelocities || phase == StepPhase::BuildRows || phase == StepPhase::WarmStart;
+        phase == StepPhase::FindContacts || phase == StepPhase::IntegrateVelocities || phase == StepPhase::BuildRows ||
+        phase == StepPhase::WarmStart;
     return beforeTheSolve ? 0 : world.iterationsDone();
   });
 }

@@ -40,6 +40,16 @@ class ContactConstraint final : public Constraint<D> {
       : Constraint<D>(std::move(name), bodyA, bodyB, anchorA, anchorB),
         normal_(normal), friction_(friction), restitution_(restitution), feature_(feature) {}
 
+  // The same contact found again at the start of a step: where its point is now (its
+  // warm-start impulse stays).
+  void moveTo(const ContactPoint<D>& point, const Body<D>& a, const Body<D>& b, double friction, double restitution) {
+    this->setAnchorA(a.localPoint(point.pointA));
+    this->setAnchorB(b.localPoint(point.pointB));
+    normal_ = point.normal;
+    friction_ = friction;
+    restitution_ = restitution;
+  }
+
   const char* typeName() const override { return "contact"; }
   int rowCount() const override { return D; }
 

@@ -61,6 +61,7 @@ class Constraint {
   const Vec& anchorB() const { return anchorB_; }
   // Between steps only (a rope wrapping round a corner moves its anchor).
   void setAnchorA(const Vec& anchor) { anchorA_ = anchor; }
+  void setAnchorB(const Vec& anchor) { anchorB_ = anchor; }
 
   // What the constraint changes in itself as a world runs (a rope reeled or moved by a
   // controller), for saving and restoring a world's state (WorldState.h): appended to

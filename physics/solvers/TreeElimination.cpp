@@ -25,8 +25,7 @@ void TreeElimination::analyse(std::span<const int> columnStart, std::span<const 
   // neighbours (an entry that was not there is fill).
   entryStart_.assign(1, 0);
   entryPosition_.clear();
-  updates_.clear();
-  updateStart_.assign(1, 0);
+  updateTarget_.clear();
   int entries = 0;
   for (size_t k = 0; k < n; ++k) {
     std::vector<int>& list = below[k];
@@ -53,10 +52,9 @@ void TreeElimination::analyse(std::span<const int> columnStart, std::span<const 
     for (int p = first; p < last; ++p) {
       for (int q = p; q < last; ++q) {
         // A_ij -= L_ik d_k L_jk with i = position of q >= j = position of p.
-        updates_.push_back({entryOf(entryPosition_[size_t(q)], entryPosition_[size_t(p)]), p, q});
+        updateTarget_.push_back(entryOf(entryPosition_[size_t(q)], entryPosition_[size_t(p)]));
       }
     }
-    updateStart_.push_back(int(updates_.size()));
   }
   // Where each of K's entries goes in L.
   source_.resize(rowIndex.size());
@@ -75,16 +73,18 @@ bool TreeElimination::factor(std::span<const double> values) {
   for (size_t e = 0; e < values.size(); ++e) L_[size_t(source_[e])] = values[e];
   const size_t n = order_.size();
   double smallest = INFINITY, largest = 0.0;
+  size_t u = 0;
   for (size_t k = 0; k < n; ++k) {
     const double d = L_[size_t(entryStart_[k])];
     smallest = std::min(smallest, std::abs(d));
     largest = std::max(largest, std::abs(d));
     if (d == 0.0) return false;
     const double inverse = 1.0 / d;
-    for (int e = entryStart_[k] + 1; e < entryStart_[k + 1]; ++e) L_[size_t(e)] *= inverse;
-    for (int u = updateStart_[k]; u < updateStart_[k + 1]; ++u) {
-      const Update& update = updates_[size_t(u)];
-      L_[size_t(update.target)] -= L_[size_t(update.a)] * d * L_[size_t(update.b)];
+    const int first = entryStart_[k] + 1, last = entryStart_[k + 1];
+    for (int e = first; e < last; ++e) L_[size_t(e)] *= inverse;
+    for (int p = first; p < last; ++p) {
+      const double Apk = L_[size_t(p)] * d;
+      for (int q = p; q < last; ++q) L_[size_t(updateTarget_[size_t(u++)])] -= Apk * L_[size_t(q)];
     }
   }
   // A (nearly) zero pivot: the rows are redundant and there is no unique answer.

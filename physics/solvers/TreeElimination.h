@@ -45,11 +45,9 @@ class TreeElimination {
   std::vector<int> entryPosition_; // position (row of L) of each entry
   std::vector<double> L_;          // values: D on the diagonals, L below
   std::vector<int> source_;        // for each of K's entries, its place in L_
-  struct Update {
-    int target, a, b;  // L_[target] -= L_[a] d L_[b]
-  };
-  std::vector<Update> updates_;
-  std::vector<int> updateStart_;  // the updates of each elimination
+  // Eliminating k updates, for each pair p <= q of its entries (in that order), the entry
+  // updateTarget_[u] of L_: A_ij -= A_ik L_jk (A_ik = d_k L_ik, before scaling).
+  std::vector<int> updateTarget_;
   std::vector<double> work_;
   int fill_ = 0;
 };

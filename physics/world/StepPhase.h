@@ -1,5 +1,10 @@
 #pragma once
-// The step as named phases (after Box2D v3's solver stages). Per substep h = dt / S:
+// The step as named phases (after Box2D v3's solver stages). Once per step, in a scene
+// with contacts (a scene without them runs no collision detection, and has no such phase):
+//
+//   FindContacts         collision detection: the step's contacts (ContactManager.h)
+//
+// Then per substep h = dt / S:
 //
 //   IntegrateVelocities  v += h (g + F/m), damping, gyroscopic term (3D)
 //   BuildRows            each constraint writes its rows (J, C, K); the solver sets b
@@ -17,6 +22,7 @@
 namespace tether {
 
 enum class StepPhase {
+  FindContacts,
   IntegrateVelocities,
   BuildRows,
   WarmStart,
@@ -29,6 +35,7 @@ enum class StepPhase {
 
 inline const char* stepPhaseName(StepPhase phase) {
   switch (phase) {
+    case StepPhase::FindContacts: return "find_contacts";
     case StepPhase::IntegrateVelocities: return "integrate_velocities";
     case StepPhase::BuildRows: return "build_rows";
     case StepPhase::WarmStart: return "warm_start";

@@ -1,7 +1,6 @@
 #include "physics/world/World.h"
 
 #include <algorithm>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -30,7 +29,7 @@ std::unique_ptr<Solver<D>> validatedSolver(const WorldSettings<D>& s) {
 
 template <int D>
 World<D>::World(WorldSettings<D> settings)
-    : settings_(std::move(settings)), solver_(validatedSolver(settings_)) {}
+    : settings_(std::move(settings)), solver_(validatedSolver(settings_)), phase_(firstPhase()) {}
 
 template <int D>
 World<D>::World(World&&) noexcept = default;
@@ -109,7 +108,7 @@ const Constraint<D>& World<D>::constraintOfRow(int r, int* rowInConstraint) cons
   if (r >= jointRows_) {
     const int k = r - jointRows_;
     if (rowInConstraint) *rowInConstraint = k % D;
-    return *contacts_[size_t(k / D)];
+    return *contacts()[size_t(k / D)];
   }
   // The last constraint whose first row is at or before r.
   const auto next = std::upper_bound(rowOffsets_.begin(), rowOffsets_.end(), r);
@@ -143,6 +142,17 @@ void World<D>::applyPendingSettings() {
   }
   settings_ = *pendingSettings_;
   pendingSettings_.reset();
+  if (atStepStart()) phase_ = firstPhase();  // contacts turned on or off
+}
+
+// What every step starts with: the settings asked for since the last step, the
+// controllers (Controller.h), and the step's contacts.
+template <int D>
+void World<D>::beginStep() {
+  applyPendingSettings();
+  for (const auto& controller : controllers_) controller->beforeStep(*this);
+  updateContacts();
+  stepBegun_ = true;
 }
 
 template <int D>
@@ -176,12 +186,12 @@ void World<D>::advanceSubstep() {
 template <int D>
 void World<D>::advancePhase() {
   switch (phase_) {
+    case StepPhase::FindContacts:
+      beginStep();
+      phase_ = StepPhase::IntegrateVelocities;
+      break;
     case StepPhase::IntegrateVelocities:
-      if (substep_ == 0) {
-        applyPendingSettings();
-        for (const auto& controller : controllers_) controller->beforeStep(*this);
-        updateContacts();
-      }
+      if (!stepBegun_) beginStep();  // a scene without contacts: its first phase
       for (const auto& controller : controllers_) controller->beforeSubstep(*this, substepLength());
       integrateVelocities(substepLength());
       phase_ = StepPhase::BuildRows;
@@ -232,11 +242,13 @@ void World<D>::advancePhase() {
       break;
     case StepPhase::StoreImpulses:
       storeImpulses();
+      phase_ = StepPhase::IntegrateVelocities;
       if (++substep_ >= settings_.solver.substeps) {
         substep_ = 0;
         ++stepCount_;
+        stepBegun_ = false;
+        phase_ = firstPhase();
       }
-      phase_ = StepPhase::IntegrateVelocities;
       break;
   }
 }
@@ -294,49 +306,19 @@ void World<D>::layOutRows() {
     total += constraints_[i]->rowCount();
   }
   jointRows_ = total;
-  rows_.resize(size_t(total) + contacts_.size() * size_t(D));
+  rows_.resize(size_t(total) + contacts().size() * size_t(D));
   rowOwners_.clear();
   for (const auto& constraint : constraints_) rowOwners_.push_back(constraint.get());
-  for (const auto& contact : contacts_) rowOwners_.push_back(contact.get());
+  for (const auto& contact : contacts()) rowOwners_.push_back(contact.get());
   rowsLaidOut_ = true;
 }
 
-// Collision detection at the start of the step: the contacts of the last step are
-// replaced by the ones found now. A contact found again (the same bodies and feature)
-// starts from the impulse it ended the last step with (warm starting).
+// Collision detection at the start of the step (ContactManager.h); off, a world runs
+// none and has no contacts.
 template <int D>
 void World<D>::updateContacts() {
-  if (!settings_.contacts) {
-    if (!contacts_.empty()) rowsLaidOut_ = false;
-    contacts_.clear();
-    return;
-  }
-  contactFinder_.find(bodies_, joinedPairs_, settings_.dt, contactPoints_);
-  std::map<std::tuple<int, int, int>, const ContactConstraint<D>*> previous;
-  for (const auto& old : contacts_) previous.emplace(std::tuple{old->bodyA(), old->bodyB(), old->feature()}, old.get());
-  std::vector<std::unique_ptr<ContactConstraint<D>>> found;
-  for (const ContactPoint<D>& point : contactPoints_) {
-    auto contact = makeContact(point);
-    const auto old = previous.find(std::tuple{point.bodyA, point.bodyB, point.feature});
-    if (old != previous.end()) contact->accumulatedImpulse() = old->second->accumulatedImpulse();
-    found.push_back(std::move(contact));
-  }
-  if (!found.empty() || !contacts_.empty()) rowsLaidOut_ = false;
-  contacts_.swap(found);
-}
-
-// "contact A/B" (#feature for the second and later points of a pair): the name a contact
-// has in the trace and the solver panel.
-static std::string contactName(const std::string& a, const std::string& b, int feature) {
-  return "contact " + a + "/" + b + (feature ? "#" + std::to_string(feature) : "");
-}
-
-template <int D>
-std::unique_ptr<ContactConstraint<D>> World<D>::makeContact(const ContactPoint<D>& point) const {
-  const Body<D>& a = bodies_[size_t(point.bodyA)];
-  const Body<D>& b = bodies_[size_t(point.bodyB)];
-  return std::make_unique<ContactConstraint<D>>(contactName(a.name, b.name, point.feature), point, a, b,
-                                                std::sqrt(a.friction * b.friction), std::max(a.restitution, b.restitution));
+  const bool changed = settings_.contacts ? contactManager_.update(bodies_, joinedPairs_, settings_.dt) : contactManager_.clear();
+  if (changed) rowsLaidOut_ = false;
 }
 
 template <int D>
@@ -350,7 +332,7 @@ void World<D>::buildRows(double h) {
     }
   };
   for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
-  for (size_t k = 0; k < contacts_.size(); ++k) build(*contacts_[k], rows_.data() + jointRows_ + int(k) * D);
+  for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
   auto context = solverContext(h);
   solver_->prepare(context);
   applyRowTargets<D>(rows_, h);
@@ -379,7 +361,7 @@ void World<D>::storeImpulses() {
     }
   };
   for (size_t i = 0; i < constraints_.size(); ++i) store(*constraints_[i], rows_.data() + rowOffsets_[i]);
-  for (size_t k = 0; k < contacts_.size(); ++k) store(*contacts_[k], rows_.data() + jointRows_ + int(k) * D);
+  for (size_t k = 0; k < contacts().size(); ++k) store(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
 }
 
 template <int D>
@@ -415,7 +397,7 @@ WorldState<D> World<D>::saveState() const {
     constraint->saveOwnState(saved.own);
     state.constraints.push_back(std::move(saved));
   }
-  for (const auto& contact : contacts_) {
+  for (const auto& contact : contacts()) {
     state.contacts.push_back({contact->bodyA(), contact->bodyB(), contact->feature(), contact->anchorA(),
                               contact->anchorB(), contact->normal(), contact->friction(), contact->restitution(),
                               contact->accumulatedImpulse(), contact->lastStepImpulse()});
@@ -465,15 +447,16 @@ void World<D>::restoreState(const WorldState<D>& state) {
     constraints_[i]->accumulatedImpulse() = state.constraints[i].warmStart;
     constraints_[i]->lastStepImpulse() = state.constraints[i].lastStep;
   }
-  contacts_.clear();
+  typename ContactManager<D>::Contacts contacts;
   for (const ContactState<D>& c : state.contacts) {
-    auto contact = std::make_unique<ContactConstraint<D>>(contactName(bodies_[size_t(c.bodyA)].name, bodies_[size_t(c.bodyB)].name, c.feature),
+    auto contact = std::make_unique<ContactConstraint<D>>(ContactManager<D>::contactName(bodies_[size_t(c.bodyA)].name, bodies_[size_t(c.bodyB)].name, c.feature),
                                                           c.bodyA, c.bodyB, c.anchorA, c.anchorB, c.normal, c.friction,
                                                           c.restitution, c.feature);
     contact->accumulatedImpulse() = c.warmStart;
     contact->lastStepImpulse() = c.lastStep;
-    contacts_.push_back(std::move(contact));
+    contacts.push_back(std::move(contact));
   }
+  contactManager_.restore(std::move(contacts));
   // Controllers last: they may read (or, as a terrain does, change) the restored world.
   for (size_t i = 0; i < controllers_.size(); ++i) controllers_[i]->restoreState(*this, state.controllers[i]);
   rowsLaidOut_ = false;

@@ -18,6 +18,7 @@
 #include "physics/body/Body.h"
 #include "physics/collision/ContactConstraint.h"
 #include "physics/collision/ContactFinder.h"
+#include "physics/collision/ContactManager.h"
 #include "physics/constraints/Constraint.h"
 #include "physics/world/Controller.h"
 #include "physics/solvers/ExactRowSolve.h"
@@ -72,7 +73,7 @@ class World {
   std::span<const std::unique_ptr<Constraint<D>>> constraints() const { return constraints_; }
   // The contacts of the current step, made by collision detection as the step starts;
   // their rows follow the constraints' rows.
-  std::span<const std::unique_ptr<ContactConstraint<D>>> contacts() const { return contacts_; }
+  std::span<const std::unique_ptr<ContactConstraint<D>>> contacts() const { return contactManager_.contacts(); }
   // The constraint (joint or contact) that owns row r of rows(), and the row's index in it.
   const Constraint<D>& constraintOfRow(int r, int* rowInConstraint = nullptr) const;
 
@@ -95,7 +96,9 @@ class World {
   void advanceIteration();
   void advanceSubstep();  // run phases to the end of the current substep
 
-  bool atStepStart() const { return phase_ == StepPhase::IntegrateVelocities && substep_ == 0; }
+  // Between steps: the step's first phase (find_contacts in a scene with contacts,
+  // integrate_velocities otherwise) not yet run.
+  bool atStepStart() const { return substep_ == 0 && !stepBegun_; }
   StepPhase phase() const { return phase_; }  // the phase advancePhase() runs next
   int substep() const { return substep_; }    // 0-based substep within the step
   int iterationsDone() const { return iterationsDone_; }  // in the current substep
@@ -128,6 +131,8 @@ class World {
 
  private:
   void applyPendingSettings();
+  void beginStep();
+  StepPhase firstPhase() const { return settings_.contacts ? StepPhase::FindContacts : StepPhase::IntegrateVelocities; }
   void layOutRows();
   void rebuildJoinedPairs();
   void integrateVelocities(double h);
@@ -135,7 +140,6 @@ class World {
   void integratePositions(double h);
   void storeImpulses();
   void updateContacts();
-  std::unique_ptr<ContactConstraint<D>> makeContact(const ContactPoint<D>& point) const;
   void projectPositions();
   StepPhase phaseAfterPositions(int relaxDone, int projectionsDone) const;
   SolverContext<D> solverContext(double h);
@@ -147,10 +151,8 @@ class World {
   std::unordered_map<std::string, int> bodyIndexByName_;  // first body of each name
   std::vector<std::unique_ptr<Constraint<D>>> constraints_;
   std::vector<std::unique_ptr<Controller<D>>> controllers_;
-  std::vector<std::unique_ptr<ContactConstraint<D>>> contacts_;
   std::unordered_set<std::uint64_t> joinedPairs_;  // bodies a constraint keeps apart
-  ContactFinder<D> contactFinder_;
-  std::vector<ContactPoint<D>> contactPoints_;
+  ContactManager<D> contactManager_;
   std::vector<int> rowOffsets_;  // kept in step with constraints_ as they come and go
   int jointRows_ = 0;  // rows of constraints_; the contacts' rows come after
   TraceSink* traceSink_ = nullptr;
@@ -163,6 +165,7 @@ class World {
 
   StepPhase phase_ = StepPhase::IntegrateVelocities;
   int substep_ = 0;
+  bool stepBegun_ = false;  // the step's pending settings, controllers and contacts are done
   int iterationsDone_ = 0;
   int relaxDone_ = 0;
   int projectionsDone_ = 0;

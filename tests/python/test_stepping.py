@@ -32,7 +32,9 @@ def test_small_advances_end_bit_identical_to_step(scene, settings, advance):
     while small.step_count < steps:
         getattr(small, advance)()
         calls += 1
-    assert small.phase == "integrate_velocities" and small.iteration == 0
+    # A step starts by finding its contacts in a scene that has them.
+    first = "find_contacts" if scene in ("crate_bridge", "newtons_cradle") else "integrate_velocities"
+    assert small.phase == first and small.iteration == 0
     assert calls >= steps * small.settings["substeps"]
     assert_same_world(small, whole)
 

@@ -19,6 +19,7 @@
 #include "physics/solvers/PositionIterations.h"
 #include "physics/solvers/SolverSettings.h"
 #include "physics/solvers/TraceSink.h"
+#include "physics/solvers/WarmStart.h"
 
 namespace tether {
 
@@ -51,12 +52,10 @@ class Solver {
   }
 
   // Each row starts from the lambda it was given (the previous substep's when warm
-  // starting, 0 otherwise): apply J^T lambda so the velocities agree with it.
-  virtual void warmStart(SolverContext<D>& context) {
-    for (const Row<D>& row : context.rows) {
-      if (row.lambda != 0.0) applyImpulse(row, row.lambda, context.bodies);
-    }
-  }
+  // starting, 0 otherwise): apply J^T lambda so the velocities agree with it
+  // (WarmStart.h). A solver without warm starting gets lambda = 0 for every row.
+  virtual bool warmStarts() const { return true; }
+  virtual void warmStart(SolverContext<D>& context) { applyWarmStart<D>(context.rows, context.bodies); }
 
   virtual void iterate(SolverContext<D>& context) = 0;
 

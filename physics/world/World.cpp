@@ -8,6 +8,7 @@
 #include "physics/body/Gyroscopic.h"
 #include "physics/solvers/RowTargets.h"
 #include "physics/solvers/SolverFactory.h"
+#include "physics/solvers/WarmStart.h"
 
 namespace tether {
 
@@ -324,12 +325,10 @@ void World<D>::updateContacts() {
 template <int D>
 void World<D>::buildRows(double h) {
   if (!rowsLaidOut_) layOutRows();
-  const bool warm = settings_.solver.warmStart;
+  const bool warm = settings_.solver.warmStart && solver_->warmStarts();
   auto build = [&](const Constraint<D>& constraint, Row<D>* rows) {
     constraint.buildRows(bodies_, rows);
-    for (int j = 0; j < constraint.rowCount(); ++j) {
-      rows[j].lambda = warm ? constraint.accumulatedImpulse()[j] : 0.0;
-    }
+    loadWarmStart(constraint, rows, warm);
   };
   for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
   for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
@@ -353,13 +352,7 @@ void World<D>::integratePositions(double h) {
 
 template <int D>
 void World<D>::storeImpulses() {
-  auto store = [&](Constraint<D>& constraint, const Row<D>* rows) {
-    for (int j = 0; j < constraint.rowCount(); ++j) {
-      constraint.accumulatedImpulse()[j] = rows[j].lambda;
-      const double before = substep_ == 0 ? 0.0 : constraint.lastStepImpulse()[j];
-      constraint.lastStepImpulse()[j] = before + rows[j].lambda;
-    }
-  };
+  auto store = [&](Constraint<D>& constraint, const Row<D>* rows) { storeWarmStart(constraint, rows, substep_ == 0); };
   for (size_t i = 0; i < constraints_.size(); ++i) store(*constraints_[i], rows_.data() + rowOffsets_[i]);
   for (size_t k = 0; k < contacts().size(); ++k) store(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
 }

@@ -80,8 +80,10 @@ struct Row {
 
 // The quantity every iterative solver drives to zero, J v + b + gamma lambda; the row's
 // solve is delta lambda = -effectiveMass * rowVelocityError(row, jv).
-template <int D>
-double rowVelocityError(const Row<D>& row, double jv) {
+// (These helpers take any row with Row's member names: a Row, or the Gauss-Seidel
+// sweep's compact copy of one, HotRow.h; and any body with Body's velocity names.)
+template <class RowType>
+double rowVelocityError(const RowType& row, double jv) {
   return jv + row.bias + row.softness * row.lambda;
 }
 
@@ -94,23 +96,27 @@ bool setsItsOwnTarget(const Row<D>& row) {
 
 // A friction row's bounds follow its contact's normal impulse (Coulomb's cone, one
 // direction at a time): -mu lambda_n <= lambda_t <= mu lambda_n.
-template <int D>
-void limitFriction(std::span<Row<D>> rows, size_t i) {
-  Row<D>& row = rows[i];
+template <class RowType>
+void limitFriction(std::span<RowType> rows, size_t i) {
+  RowType& row = rows[i];
   if (row.frictionNormalOffset == 0) return;
   const double limit = row.friction * rows[size_t(std::ptrdiff_t(i) + row.frictionNormalOffset)].lambda;
   row.lower = -limit;
   row.upper = limit;
 }
 
+// J v for the velocities of the row's two bodies a and b.
+template <class RowType, class Velocities>
+double jacobianTimesVelocity(const RowType& row, const Velocities& a, const Velocities& b) {
+  using S = typename RowType::S;
+  return row.linearA.dot(a.linearVelocity) + S::dot(row.angularA, a.angularVelocity) +
+         row.linearB.dot(b.linearVelocity) + S::dot(row.angularB, b.angularVelocity);
+}
+
 // J v for the bodies' current velocities.
 template <int D>
 double jacobianTimesVelocity(const Row<D>& row, std::span<const Body<D>> bodies) {
-  using S = Space<D>;
-  const Body<D>& a = bodies[row.bodyA];
-  const Body<D>& b = bodies[row.bodyB];
-  return row.linearA.dot(a.linearVelocity) + S::dot(row.angularA, a.angularVelocity) +
-         row.linearB.dot(b.linearVelocity) + S::dot(row.angularB, b.angularVelocity);
+  return jacobianTimesVelocity(row, bodies[row.bodyA], bodies[row.bodyB]);
 }
 
 // The velocity residual of a row, |J v + b|, with the bounds taken into account: a row
@@ -125,15 +131,19 @@ double rowResidual(const Row<D>& row, std::span<const Body<D>> bodies) {
   return std::abs(r);
 }
 
-// v += M^-1 J^T deltaLambda, for both bodies of the row.
-template <int D>
-void applyImpulse(const Row<D>& row, double deltaLambda, std::span<Body<D>> bodies) {
-  Body<D>& a = bodies[row.bodyA];
-  Body<D>& b = bodies[row.bodyB];
+// v += M^-1 J^T deltaLambda, for the velocities of the row's two bodies a and b.
+template <class RowType, class Velocities>
+void applyImpulse(const RowType& row, double deltaLambda, Velocities& a, Velocities& b) {
   a.linearVelocity += row.velocityPerImpulseA * deltaLambda;
   a.angularVelocity += row.angularVelocityPerImpulseA * deltaLambda;
   b.linearVelocity += row.velocityPerImpulseB * deltaLambda;
   b.angularVelocity += row.angularVelocityPerImpulseB * deltaLambda;
+}
+
+// v += M^-1 J^T deltaLambda, for both bodies of the row.
+template <int D>
+void applyImpulse(const Row<D>& row, double deltaLambda, std::span<Body<D>> bodies) {
+  applyImpulse(row, deltaLambda, bodies[row.bodyA], bodies[row.bodyB]);
 }
 
 // Writes J for a point-to-point row along the unit world direction n between the anchor

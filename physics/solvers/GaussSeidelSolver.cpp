@@ -5,41 +5,22 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "physics/solvers/RowReport.h"
+#include "physics/solvers/RowUpdate.h"
 
 namespace tether {
 
 namespace {
 
 // One sweep over the rows in the given order (empty: forward), each solved against the
-// velocities the rows before it left. Traced is a compile-time switch, so the untraced
-// loop has no trace code in it.
-template <bool Traced, int D>
+// velocities the rows before it left: delta lambda = -effectiveMass (J v + b + gamma lambda).
+template <int D>
 void sweep(SolverContext<D>& context, const std::vector<int>& order) {
-  const std::span<Body<D>> bodies = context.bodies;
-  const bool accumulate = context.settings.accumulate;
   const size_t count = context.rows.size();
   for (size_t k = 0; k < count; ++k) {
     const size_t i = order.empty() ? k : size_t(order[k]);
-    limitFriction(context.rows, i);
-    Row<D>& row = context.rows[i];
-    const double jv = jacobianTimesVelocity<D>(row, bodies);
-    double unclamped, clamped;
-    if (accumulate) {
-      unclamped = row.lambda - row.effectiveMass * rowVelocityError(row, jv);
-      clamped = std::clamp(unclamped, row.lower, row.upper);
-    } else {  // clamp the increment alone, as if this iteration were the first
-      unclamped = -row.effectiveMass * rowVelocityError(row, jv);
-      clamped = std::clamp(unclamped, row.lower, row.upper);
-      unclamped += row.lambda;
-      clamped += row.lambda;
-    }
-    const double deltaLambda = clamped - row.lambda;
-    row.lambda = clamped;
-    applyImpulse(row, deltaLambda, bodies);
-    if constexpr (Traced) {
-      reportRow(context, int(i), row, jv, deltaLambda, clamped != unclamped, jacobianTimesVelocity<D>(row, bodies));
-    }
+    const Row<D>& row = context.rows[i];
+    const double jv = jacobianTimesVelocity<D>(row, context.bodies);
+    updateRow(context, i, jv, -(row.effectiveMass * rowVelocityError(row, jv)));
   }
 }
 
@@ -96,8 +77,7 @@ void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
 
 template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
-  if (context.trace) sweep<true>(context, order_);
-  else sweep<false>(context, order_);
+  sweep(context, order_);
 }
 
 template <int D>

@@ -1,8 +1,6 @@
 #include "physics/solvers/JacobiSolver.h"
 
-#include <algorithm>
-
-#include "physics/solvers/RowReport.h"
+#include "physics/solvers/RowUpdate.h"
 
 namespace tether {
 
@@ -13,17 +11,10 @@ void JacobiSolver<D>::iterate(SolverContext<D>& context) {
   jv_.resize(context.rows.size());
   for (size_t i = 0; i < context.rows.size(); ++i) jv_[i] = jacobianTimesVelocity<D>(context.rows[i], bodies);
   for (size_t i = 0; i < context.rows.size(); ++i) {
-    limitFriction(context.rows, i);
-    Row<D>& row = context.rows[i];
-    const double unclamped = row.lambda - omega * row.effectiveMass * rowVelocityError(row, jv_[i]);
-    const double clamped = std::clamp(unclamped, row.lower, row.upper);
-    const double deltaLambda = clamped - row.lambda;
-    row.lambda = clamped;
-    applyImpulse(row, deltaLambda, bodies);
+    const Row<D>& row = context.rows[i];
+    const double increment = -(omega * row.effectiveMass * rowVelocityError(row, jv_[i]));
     // J v after: this row's own change only; the others arrive in the same iteration.
-    if (context.trace) {
-      reportRow(context, int(i), row, jv_[i], deltaLambda, clamped != unclamped, jv_[i] + deltaLambda / row.effectiveMass);
-    }
+    updateRow(context, i, jv_[i], increment, JvAfter::OwnChangeOnly);
   }
 }
 

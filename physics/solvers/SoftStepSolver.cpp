@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics/solvers/RowReport.h"
+#include "physics/solvers/RowUpdate.h"
 
 namespace tether {
 
@@ -44,8 +44,7 @@ template <bool UseBias>
 void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
   for (size_t i = 0; i < context.rows.size(); ++i) {
-    limitFriction(context.rows, i);
-    Row<D>& row = context.rows[i];
+    const Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, bodies);
     double delta;
     if constexpr (UseBias) {
@@ -58,12 +57,7 @@ void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
     } else {
       delta = -row.effectiveMass * (jv - row.rate);  // rigid and unbiased (a moving target still moves)
     }
-    const double unclamped = row.lambda + delta;
-    const double clamped = std::clamp(unclamped, row.lower, row.upper);
-    const double applied = clamped - row.lambda;
-    row.lambda = clamped;
-    applyImpulse(row, applied, bodies);
-    if (context.trace) reportRow(context, int(i), row, jv, applied, clamped != unclamped, jacobianTimesVelocity<D>(row, bodies));
+    updateRow(context, i, jv, delta);
   }
 }
 

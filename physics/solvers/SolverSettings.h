@@ -23,7 +23,8 @@ struct SolverSettings {
   // (no bias; nonlinear Gauss-Seidel position iterations after the positions move).
   std::string stabilisation = "baumgarte";
   int positionIterations = 3;     // with "position" stabilisation
-  bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment)
+  bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment);
+                                  // every iterative solver but the tutorial's (RowUpdate.h)
   std::string order = "forward";  // gauss-seidel: forward, reverse or shuffled
   unsigned seed = 1;              // gauss-seidel, shuffled order
   double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied

@@ -21,6 +21,9 @@ void TutorialSolver<D>::warmStart(SolverContext<D>& context) {
   for (Row<D>& row : context.rows) row.lambda = 0.0;
 }
 
+// The course's loop as written (linear parts of J only, the increment clamped, then the
+// sum): it keeps its own loop instead of the row update the other solvers share
+// (RowUpdate.h), so that it reads line for line like the tutorial.
 template <int D>
 void TutorialSolver<D>::iterate(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;

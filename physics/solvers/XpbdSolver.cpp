@@ -1,8 +1,6 @@
 #include "physics/solvers/XpbdSolver.h"
 
-#include <algorithm>
-
-#include "physics/solvers/RowReport.h"
+#include "physics/solvers/RowUpdate.h"
 
 namespace tether {
 
@@ -24,8 +22,7 @@ void XpbdSolver<D>::iterate(SolverContext<D>& context) {
   const double h = context.h;
   const double alphaTilde = context.settings.compliance / (h * h);
   for (size_t i = 0; i < context.rows.size(); ++i) {
-    limitFriction(context.rows, i);
-    Row<D>& row = context.rows[i];
+    const Row<D>& row = context.rows[i];
     if (row.effectiveMass == 0.0) continue;  // nothing can move along it (a released rope)
     const double jv = jacobianTimesVelocity<D>(row, bodies);
     // 1 / effectiveMass is K + gamma for a spring row (RowTargets.h), K otherwise.
@@ -36,14 +33,7 @@ void XpbdSolver<D>::iterate(SolverContext<D>& context) {
     // C(x + h v) + alpha~ lambda_pos, over (K + alpha~), in position units; divided by h
     // this is delta lambda = -(J v + b + (gamma + alpha~) lambda) / (K + alpha~).
     const double deltaPosition = -(h * rowVelocityError(row, jv) + alpha * row.lambda * h) / (K + alpha);
-    const double unclamped = row.lambda + deltaPosition / h;
-    const double clamped = std::clamp(unclamped, row.lower, row.upper);
-    const double deltaLambda = clamped - row.lambda;
-    row.lambda = clamped;
-    applyImpulse(row, deltaLambda, bodies);
-    if (context.trace) {
-      reportRow(context, int(i), row, jv, deltaLambda, clamped != unclamped, jacobianTimesVelocity<D>(row, bodies));
-    }
+    updateRow(context, i, jv, deltaPosition / h);
   }
 }
 

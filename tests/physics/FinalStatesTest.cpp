@@ -114,7 +114,13 @@ std::string hex(std::uint64_t value) {
 
 // Runs whose math changed on purpose since the file was recorded, and why.
 const std::map<std::string, std::string>& changedOnPurpose() {
-  static const std::map<std::string, std::string> changed = {};
+  static const std::map<std::string, std::string> changed = {
+      // Not a change of the math: clamping each increment, the cradle diverges (its state
+      // is not finite from step 51 on), and which NaN bits a non-finite state holds
+      // depends on how the compiler ordered the operands of an addition (inlining
+      // RowUpdate.h's shared update moved them), not on the arithmetic.
+      {"newtons_cradle gauss-seidel increments", "diverges (NaN): the NaN's bits are not the math's"},
+  };
   return changed;
 }
 

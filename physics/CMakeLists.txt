@@ -7,6 +7,7 @@ add_library(tether_physics
   solvers/DirectSolver.cpp
   solvers/ExactRowSolve.cpp
   solvers/GaussSeidelSolver.cpp
+  solvers/RowColouring.cpp
   solvers/JacobiSolver.cpp
   solvers/SoftStepSolver.cpp
   solvers/TutorialSolver.cpp

@@ -192,7 +192,7 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     stabilisation        'baumgarte', 'none' or 'position'
     position_iterations  position projection's iterations
     accumulate           clamp the accumulated impulse (True) or each increment
-    order                Gauss-Seidel's row order: 'forward', 'reverse' or 'shuffled'
+    order                Gauss-Seidel's row order: 'forward', 'reverse', 'shuffled' or 'colour'
     seed                 the shuffled order's seed
     relaxation           Jacobi's omega, 0 to 2
     hertz, damping_ratio soft step's stiffness (Hz) and damping ratio

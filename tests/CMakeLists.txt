@@ -34,6 +34,7 @@ tether_test_suite(physics_tests
   physics/GrabTest.cpp
   physics/HistoryTest.cpp
   physics/FinalStatesTest.cpp
+  physics/RowColouringTest.cpp
 )
 target_compile_definitions(physics_tests PRIVATE TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

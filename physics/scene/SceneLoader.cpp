@@ -142,8 +142,8 @@ class SceneBuilder {
       s.positionIterations = solver.integer("position_iterations", 0, maxPositionIterations).value_or(s.positionIterations);
       s.accumulate = solver.boolean("accumulate").value_or(s.accumulate);
       if (auto order = solver.string("order")) {
-        if (*order != "forward" && *order != "reverse" && *order != "shuffled") {
-          solver.failValue("order", "\"forward\", \"reverse\" or \"shuffled\"", *order);
+        if (*order != "forward" && *order != "reverse" && *order != "shuffled" && *order != "colour") {
+          solver.failValue("order", "\"forward\", \"reverse\", \"shuffled\" or \"colour\"", *order);
         }
         s.order = *order;
       }

@@ -24,14 +24,35 @@ void sweep(SolverContext<D>& context, const std::vector<int>& order) {
   }
 }
 
+// The same sweep over the compact rows and velocities (HotRow.h), in sweep order. Each
+// row's new lambda also goes to its Row as it is made: those stores overlap the
+// arithmetic, where a pass of their own after the sweep would wait for memory.
+template <bool Accumulate, int D>
+void sweepHot(std::span<HotRow<D>> hot, std::span<BodyVelocity<D>> velocities, std::span<Row<D>> rows,
+              std::span<const int> order) {
+  for (size_t k = 0; k < hot.size(); ++k) {
+    const HotRow<D>& row = hot[k];
+    const double jv = jacobianTimesVelocity(row, velocities[size_t(row.bodyA)], velocities[size_t(row.bodyB)]);
+    clampAndApply(hot, k, -(row.effectiveMass * rowVelocityError(row, jv)), Accumulate, velocities);
+    writeBackHotRow(row, rows[order.empty() ? k : size_t(order[k])]);
+  }
+}
+
 }  // namespace
 
 template <int D>
 void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
   Solver<D>::prepare(context);
+  prepared_ = true;
+  hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
   const std::string& order = context.settings.order;
   if (order == "forward") {
     order_.clear();
+    return;
+  }
+  if (order == "colour") {  // coloured again only when the rows' bodies change
+    colouring_.update(context.rows, context.bodies);
+    order_.assign(colouring_.order().begin(), colouring_.order().end());
     return;
   }
   order_.resize(context.rows.size());
@@ -77,7 +98,22 @@ void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
 
 template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
-  sweep(context, order_);
+  if (context.trace || !prepared_) {  // row by row on the Rows themselves
+    sweep(context, order_);
+    hotIsCurrent_ = false;  // the Rows and Bodies moved on without the compact copy
+    return;
+  }
+  if (!hotIsCurrent_ || hotRowsFrom_ != context.rows.data() || hotRows_.size() != context.rows.size() ||
+      velocitiesFrom_ != context.bodies.data() || velocities_.size() != context.bodies.size()) {
+    gatherHotRows<D>(context.rows, order_, positionOf_, hotRows_);
+    gatherVelocities<D>(context.bodies, velocities_);
+    hotRowsFrom_ = context.rows.data();
+    velocitiesFrom_ = context.bodies.data();
+    hotIsCurrent_ = true;
+  }
+  if (context.settings.accumulate) sweepHot<true, D>(hotRows_, velocities_, context.rows, order_);
+  else sweepHot<false, D>(hotRows_, velocities_, context.rows, order_);
+  writeBackVelocities<D>(velocities_, context.bodies);
 }
 
 template <int D>

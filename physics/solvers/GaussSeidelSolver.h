@@ -11,13 +11,23 @@
 // take back an impulse it applied too eagerly earlier in the same substep; with
 // accumulate off each increment is clamped instead, to show why that matters.
 //
-// The order of the rows is a setting: forward (scene order), reverse, or shuffled
-// (a new permutation every substep from a generator seeded by the settings, so runs
-// repeat exactly). Every order converges to the same answer; how fast depends on it.
+// The order of the rows is a setting: forward (scene order), reverse, shuffled (a new
+// permutation every substep from a generator seeded by the settings, so runs repeat
+// exactly), or colour (colour by colour of a graph colouring in which the rows of a
+// colour share no moving body, RowColouring.h: the rows of a colour do not wait for
+// each other's velocities). Every order converges to the same answer; how fast depends
+// on it.
+//
+// The sweep runs on a compact copy of the rows and velocities (HotRow.h), gathered at
+// the first iteration after prepare() and written back after every iteration; traced
+// iterations, and a solver never prepared (the direct solver's fallback), sweep the
+// Rows themselves. Between iterations the Rows and Bodies may be read, not changed.
 
 #include <random>
 #include <vector>
 
+#include "physics/solvers/HotRow.h"
+#include "physics/solvers/RowColouring.h"
 #include "physics/solvers/Solver.h"
 
 namespace tether {
@@ -37,6 +47,16 @@ class GaussSeidelSolver : public Solver<D> {
   std::mt19937 shuffle_{1};
   unsigned seed_ = 0;
   bool seeded_ = false;
+  RowColouring<D> colouring_;  // the colour order's
+
+  // The sweep's compact copy of this substep's rows (in sweep order) and velocities.
+  std::vector<HotRow<D>> hotRows_;
+  std::vector<BodyVelocity<D>> velocities_;
+  std::vector<int> positionOf_;  // scratch: where each row went in hotRows_
+  bool prepared_ = false;        // prepare() ran: the substep's rows are known
+  bool hotIsCurrent_ = false;    // hotRows_ and velocities_ hold the rows' and bodies' values
+  const Row<D>* hotRowsFrom_ = nullptr;  // the rows and bodies they were gathered from
+  const Body<D>* velocitiesFrom_ = nullptr;
 };
 
 // Gauss-Seidel velocity iterations with no bias, then nonlinear Gauss-Seidel position

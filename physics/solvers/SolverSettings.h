@@ -25,7 +25,7 @@ struct SolverSettings {
   int positionIterations = 3;     // with "position" stabilisation
   bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment);
                                   // every iterative solver but the tutorial's (RowUpdate.h)
-  std::string order = "forward";  // gauss-seidel: forward, reverse or shuffled
+  std::string order = "forward";  // gauss-seidel: forward, reverse, shuffled or colour
   unsigned seed = 1;              // gauss-seidel, shuffled order
   double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied
   double hertz = 60.0;            // soft-step: stiffness of the soft constraint

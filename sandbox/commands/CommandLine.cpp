@@ -40,8 +40,8 @@ void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
   command.add_option("--position-iterations", v.positionIterations, "Position iterations (0 to 1000)");
   command.add_option("--accumulate", o.accumulate, "Clamp the accumulated impulse: on or off")
       ->check(CLI::IsMember({"on", "off"}));
-  command.add_option("--order", v.order, "Gauss-Seidel row order: forward, reverse or shuffled")
-      ->check(CLI::IsMember({"forward", "reverse", "shuffled"}));
+  command.add_option("--order", v.order, "Gauss-Seidel row order: forward, reverse, shuffled or colour")
+      ->check(CLI::IsMember({"forward", "reverse", "shuffled", "colour"}));
   command.add_option("--seed", v.seed, "Seed of the shuffled order");
   command.add_option("--relaxation", v.relaxation, "Jacobi relaxation omega, 0 to 2");
   command.add_option("--hertz", v.hertz, "Soft step: stiffness in hertz");

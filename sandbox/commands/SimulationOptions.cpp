@@ -58,8 +58,8 @@ void checkSimulationOptions(const SimulationOptions& o) {
   if (o.stabilisation && *o.stabilisation != "baumgarte" && *o.stabilisation != "none" && *o.stabilisation != "position") {
     usage("--stabilisation: expected baumgarte, none or position, got '" + *o.stabilisation + "'");
   }
-  if (o.order && *o.order != "forward" && *o.order != "reverse" && *o.order != "shuffled") {
-    usage("--order: expected forward, reverse or shuffled, got '" + *o.order + "'");
+  if (o.order && *o.order != "forward" && *o.order != "reverse" && *o.order != "shuffled" && *o.order != "colour") {
+    usage("--order: expected forward, reverse, shuffled or colour, got '" + *o.order + "'");
   }
 }
 

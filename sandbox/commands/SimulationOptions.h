@@ -23,7 +23,7 @@ struct SimulationOptions {
   std::optional<std::string> stabilisation;  // baumgarte, none or position
   std::optional<int> positionIterations;
   std::optional<bool> accumulate;
-  std::optional<std::string> order;  // forward, reverse or shuffled
+  std::optional<std::string> order;  // forward, reverse, shuffled or colour
   std::optional<unsigned> seed;
   std::optional<double> relaxation;
   std::optional<double> hertz;

@@ -70,7 +70,7 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   c.solverChanged |= ImGui::Checkbox("warm start", &c.solver.warmStart);
   ImGui::SameLine();
   c.solverChanged |= ImGui::Checkbox("accumulate", &c.solver.accumulate);
-  static const std::vector<std::string> orders = {"forward", "reverse", "shuffled"};
+  static const std::vector<std::string> orders = {"forward", "reverse", "shuffled", "colour"};
   static const std::vector<std::string> stabilisations = {"baumgarte", "none", "position"};
   c.solverChanged |= nameCombo("order", c.solver.order, orders);
   c.solverChanged |= nameCombo("stabilisation", c.solver.stabilisation, stabilisations);

@@ -4,7 +4,11 @@
 // The rows of a hanging chain of N point masses on rods (one row per rod), built once
 // from the chain at rest under gravity; then, each timed alone:
 //   BuildRows        every constraint writes its rows (J, M^-1 J^T, C, K)
-//   GaussSeidelSweep one Gauss-Seidel iteration over all rows
+//   GaussSeidelSweep one Gauss-Seidel iteration over all rows, in the chain's order
+//                    (each row reads the velocity the row before it just wrote: bound by
+//                    the latency of that chain of dependences)
+//   GaussSeidelSweepColour  the same in the colour order (RowColouring.h): the rows of a
+//                    colour share no body, so the processor overlaps them
 //   JacobiSweep      one Jacobi iteration
 //   DirectSolve      the exact solve: assemble K = J M^-1 J^T, factor (sparse LDL^T), solve
 // The counter per_row is the time per row (per row and sweep for the sweeps).
@@ -57,9 +61,10 @@ void BuildRows(benchmark::State& state) {
 BENCHMARK(BuildRows)->Arg(100)->Arg(1000)->Arg(10000);
 
 template <class SolverType>
-void sweep(benchmark::State& state) {
+void sweep(benchmark::State& state, const char* order = "forward") {
   ChainRows chain = chainRows(int(state.range(0)));
   SolverSettings settings;
+  settings.order = order;
   SolverType solver;
   SolverContext<2> context{chain.rows, chain.bodies, settings, 1.0 / 60.0};
   solver.prepare(context);
@@ -72,6 +77,9 @@ void sweep(benchmark::State& state) {
 
 void GaussSeidelSweep(benchmark::State& state) { sweep<GaussSeidelSolver<2>>(state); }
 BENCHMARK(GaussSeidelSweep)->Arg(100)->Arg(1000)->Arg(10000);
+
+void GaussSeidelSweepColour(benchmark::State& state) { sweep<GaussSeidelSolver<2>>(state, "colour"); }
+BENCHMARK(GaussSeidelSweepColour)->Arg(100)->Arg(1000)->Arg(10000);
 
 void JacobiSweep(benchmark::State& state) { sweep<JacobiSolver<2>>(state); }
 BENCHMARK(JacobiSweep)->Arg(100)->Arg(1000)->Arg(10000);

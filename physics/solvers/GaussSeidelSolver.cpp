@@ -96,6 +96,37 @@ void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
   text >> shuffle_;
 }
 
+// The compact copy of the rows and velocities (HotRow.h); with warm start, also
+// Solver::warmStart's impulses J^T lambda, applied on the copy as each row is gathered,
+// in the rows' own order as Solver::warmStart adds them (the same sums, the same bits).
+template <int D>
+void GaussSeidelSolver<D>::gatherHot(SolverContext<D>& context, bool warmStart) {
+  const size_t count = context.rows.size();
+  gatherVelocities<D>(context.bodies, velocities_);
+  placeRows(order_, count, positionOf_);
+  hotRows_.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    gatherHotRow<D>(context.rows, i, positionOf_, hotRows_);
+    const HotRow<D>& row = hotRows_[size_t(positionOf_[i])];
+    if (warmStart && row.lambda != 0.0) {
+      applyImpulse(row, row.lambda, velocities_[size_t(row.bodyA)], velocities_[size_t(row.bodyB)]);
+    }
+  }
+  hotRowsFrom_ = context.rows.data();
+  velocitiesFrom_ = context.bodies.data();
+  hotIsCurrent_ = true;
+}
+
+template <int D>
+void GaussSeidelSolver<D>::warmStart(SolverContext<D>& context) {
+  if (!prepared_) {
+    Solver<D>::warmStart(context);
+    return;
+  }
+  gatherHot(context, true);
+  writeBackVelocities<D>(velocities_, context.bodies);
+}
+
 template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
   if (context.trace || !prepared_) {  // row by row on the Rows themselves
@@ -105,11 +136,7 @@ void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
   }
   if (!hotIsCurrent_ || hotRowsFrom_ != context.rows.data() || hotRows_.size() != context.rows.size() ||
       velocitiesFrom_ != context.bodies.data() || velocities_.size() != context.bodies.size()) {
-    gatherHotRows<D>(context.rows, order_, positionOf_, hotRows_);
-    gatherVelocities<D>(context.bodies, velocities_);
-    hotRowsFrom_ = context.rows.data();
-    velocitiesFrom_ = context.bodies.data();
-    hotIsCurrent_ = true;
+    gatherHot(context, false);
   }
   if (context.settings.accumulate) sweepHot<true, D>(hotRows_, velocities_, context.rows, order_);
   else sweepHot<false, D>(hotRows_, velocities_, context.rows, order_);

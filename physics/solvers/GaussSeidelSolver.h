@@ -19,7 +19,8 @@
 // on it.
 //
 // The sweep runs on a compact copy of the rows and velocities (HotRow.h), gathered at
-// the first iteration after prepare() and written back after every iteration; traced
+// the warm start (or the first iteration) after prepare() and written back within every
+// iteration; traced
 // iterations, and a solver never prepared (the direct solver's fallback), sweep the
 // Rows themselves. Between iterations the Rows and Bodies may be read, not changed.
 
@@ -37,6 +38,8 @@ class GaussSeidelSolver : public Solver<D> {
  public:
   const char* name() const override { return "gauss-seidel"; }
   void prepare(SolverContext<D>& context) override;
+  // Gathers the compact copy, and applies the warm start on it.
+  void warmStart(SolverContext<D>& context) override;
   void iterate(SolverContext<D>& context) override;
   // The shuffled order's generator: whether seeded, the seed, the Mersenne twister's words.
   void saveState(std::vector<double>& out) const override;
@@ -57,6 +60,7 @@ class GaussSeidelSolver : public Solver<D> {
   bool hotIsCurrent_ = false;    // hotRows_ and velocities_ hold the rows' and bodies' values
   const Row<D>* hotRowsFrom_ = nullptr;  // the rows and bodies they were gathered from
   const Body<D>* velocitiesFrom_ = nullptr;
+  void gatherHot(SolverContext<D>& context, bool warmStart);
 };
 
 // Gauss-Seidel velocity iterations with no bias, then nonlinear Gauss-Seidel position

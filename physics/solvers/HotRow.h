@@ -42,39 +42,39 @@ struct BodyVelocity {
   typename Space<D>::Angular angularVelocity;
 };
 
-// hot[k] = rows[order[k]] (order empty: the rows' own order). positionOf is scratch
-// (where each row went), for the friction rows' offsets to their normal rows.
-template <int D>
-void gatherHotRows(std::span<const Row<D>> rows, std::span<const int> order, std::vector<int>& positionOf,
-                   std::vector<HotRow<D>>& hot) {
-  const size_t count = rows.size();
-  hot.resize(count);
+// Where each row goes in the sweep: hot[positionOf[i]] is rows[i], hot[k] is
+// rows[order[k]] (order empty: the rows' own order).
+inline void placeRows(std::span<const int> order, size_t count, std::vector<int>& positionOf) {
   positionOf.resize(count);
   for (size_t k = 0; k < count; ++k) positionOf[order.empty() ? k : size_t(order[k])] = int(k);
-  for (size_t k = 0; k < count; ++k) {
-    const size_t i = order.empty() ? k : size_t(order[k]);
-    const Row<D>& row = rows[i];
-    HotRow<D>& h = hot[k];
-    h.linearA = row.linearA;
-    h.linearB = row.linearB;
-    h.velocityPerImpulseA = row.velocityPerImpulseA;
-    h.velocityPerImpulseB = row.velocityPerImpulseB;
-    h.angularA = row.angularA;
-    h.angularB = row.angularB;
-    h.angularVelocityPerImpulseA = row.angularVelocityPerImpulseA;
-    h.angularVelocityPerImpulseB = row.angularVelocityPerImpulseB;
-    h.bias = row.bias;
-    h.softness = row.softness;
-    h.effectiveMass = row.effectiveMass;
-    h.lambda = row.lambda;
-    h.lower = row.lower;
-    h.upper = row.upper;
-    h.friction = row.friction;
-    h.bodyA = row.bodyA;
-    h.bodyB = row.bodyB;
-    h.frictionNormalOffset =
-        row.frictionNormalOffset == 0 ? 0 : positionOf[size_t(std::ptrdiff_t(i) + row.frictionNormalOffset)] - int(k);
-  }
+}
+
+// Row i's compact copy, placed at positionOf[i] (a friction row's offset to its normal
+// row becomes the offset between their places).
+template <int D>
+void gatherHotRow(std::span<const Row<D>> rows, size_t i, std::span<const int> positionOf, std::span<HotRow<D>> hot) {
+  const Row<D>& row = rows[i];
+  const int k = positionOf[i];
+  HotRow<D>& h = hot[size_t(k)];
+  h.linearA = row.linearA;
+  h.linearB = row.linearB;
+  h.velocityPerImpulseA = row.velocityPerImpulseA;
+  h.velocityPerImpulseB = row.velocityPerImpulseB;
+  h.angularA = row.angularA;
+  h.angularB = row.angularB;
+  h.angularVelocityPerImpulseA = row.angularVelocityPerImpulseA;
+  h.angularVelocityPerImpulseB = row.angularVelocityPerImpulseB;
+  h.bias = row.bias;
+  h.softness = row.softness;
+  h.effectiveMass = row.effectiveMass;
+  h.lambda = row.lambda;
+  h.lower = row.lower;
+  h.upper = row.upper;
+  h.friction = row.friction;
+  h.bodyA = row.bodyA;
+  h.bodyB = row.bodyB;
+  h.frictionNormalOffset =
+      row.frictionNormalOffset == 0 ? 0 : positionOf[size_t(std::ptrdiff_t(i) + row.frictionNormalOffset)] - k;
 }
 
 // lambda, and the bounds a friction row set, back to the row's Row.

@@ -28,11 +28,12 @@ std::vector<Effort> grid(const std::vector<int>& iterations, const std::vector<i
 
 std::vector<Contender> allContenders() {
   std::vector<Contender> contenders;
-  for (const std::string& solver : availableSolvers()) contenders.push_back({solver, "tether", solver, false});
-  contenders.push_back({"box2d", "box2d 2.4.1", "sequential impulse", true});
-  contenders.push_back({"bullet-si", "bullet 3.24", "sequential impulse", true});
-  contenders.push_back({"bullet-mlcp", "bullet 3.24", "mlcp dantzig", true});
-  contenders.push_back({"bullet-multibody", "bullet 3.24", "multibody", true});
+  for (const std::string& solver : availableSolvers()) contenders.push_back({solver, "tether", solver, false, ""});
+  contenders.push_back({"gauss-seidel-colour", "tether", "gauss-seidel", false, "colour"});
+  contenders.push_back({"box2d", "box2d 2.4.1", "sequential impulse", true, ""});
+  contenders.push_back({"bullet-si", "bullet 3.24", "sequential impulse", true, ""});
+  contenders.push_back({"bullet-mlcp", "bullet 3.24", "mlcp dantzig", true, ""});
+  contenders.push_back({"bullet-multibody", "bullet 3.24", "multibody", true, ""});
   return contenders;
 }
 

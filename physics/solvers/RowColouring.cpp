@@ -6,18 +6,21 @@ namespace tether {
 
 template <int D>
 bool RowColouring<D>::update(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
-  // The pattern: which moving bodies each row joins.
-  auto moving = [&](int body) { return bodies[size_t(body)].isStatic() ? -1 : body; };
-  bool same = coloured_ && pattern_.size() == 2 * rows.size() && taken_.size() == bodies.size();
+  // The pattern: the bodies of every row, and which bodies are static (compared body by
+  // body, then row by row: two streams through memory).
+  bool same = coloured_ && pattern_.size() == 2 * rows.size() && isStatic_.size() == bodies.size();
+  for (size_t j = 0; same && j < bodies.size(); ++j) same = isStatic_[j] == char(bodies[j].isStatic());
   for (size_t i = 0; same && i < rows.size(); ++i) {
-    same = pattern_[2 * i] == moving(rows[i].bodyA) && pattern_[2 * i + 1] == moving(rows[i].bodyB);
+    same = pattern_[2 * i] == rows[i].bodyA && pattern_[2 * i + 1] == rows[i].bodyB;
   }
   if (same) return false;
 
+  isStatic_.resize(bodies.size());
+  for (size_t j = 0; j < bodies.size(); ++j) isStatic_[j] = char(bodies[j].isStatic());
   pattern_.resize(2 * rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
-    pattern_[2 * i] = moving(rows[i].bodyA);
-    pattern_[2 * i + 1] = moving(rows[i].bodyB);
+    pattern_[2 * i] = rows[i].bodyA;
+    pattern_[2 * i + 1] = rows[i].bodyB;
   }
   // Greedy: the lowest colour neither moving body has taken (the lowest zero bit of the
   // union of their words).
@@ -25,7 +28,9 @@ bool RowColouring<D>::update(std::span<const Row<D>> rows, std::span<const Body<
   colour_.resize(rows.size());
   colourCount_ = overflowCount_ = 0;
   for (size_t i = 0; i < rows.size(); ++i) {
-    const int a = pattern_[2 * i], b = pattern_[2 * i + 1];
+    // A static body does not count: its velocity never changes.
+    const int a = isStatic_[size_t(pattern_[2 * i])] ? -1 : pattern_[2 * i];
+    const int b = isStatic_[size_t(pattern_[2 * i + 1])] ? -1 : pattern_[2 * i + 1];
     const std::uint64_t used = (a >= 0 ? taken_[size_t(a)] : 0) | (b >= 0 ? taken_[size_t(b)] : 0);
     const int colour = std::countr_one(used);  // maxColours when every bit is taken
     colour_[i] = colour;

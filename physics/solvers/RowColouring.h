@@ -43,7 +43,8 @@ class RowColouring {
   int overflowCount() const { return overflowCount_; }
 
  private:
-  std::vector<int> pattern_;          // per row: moving bodyA, moving bodyB (-1: static)
+  std::vector<int> pattern_;          // per row: bodyA, bodyB
+  std::vector<char> isStatic_;        // per body
   std::vector<int> colour_;           // per row
   std::vector<std::uint64_t> taken_;  // per body: the colours its rows have, as bits
   std::vector<int> order_;

@@ -238,3 +238,29 @@ TEST(GaussSeidelOrder, EveryOrderConvergesAndShuffledRepeats) {
 
 }  // namespace
 }  // namespace tether
+
+namespace tether {
+namespace {
+
+// The accumulate setting reaches every solver that shares RowUpdate.h: clamping each
+// increment instead of the accumulated lambda changes the run (contacts push, never pull).
+TEST(RowUpdate, AccumulateActsUnderEveryIterativeSolver) {
+  auto finalPositions = [](const std::string& solver, bool accumulate) {
+    Scene scene = testing::loadBuiltinScene("crate_bridge");
+    auto& world = std::get<World<2>>(scene.world);
+    auto settings = world.settings();
+    settings.solver.type = solver;
+    settings.solver.accumulate = accumulate;
+    world.setSettings(settings);
+    for (int i = 0; i < 120; ++i) world.step();
+    std::vector<double> positions;
+    for (const Body<2>& body : world.bodies()) positions.insert(positions.end(), {body.position.x(), body.position.y()});
+    return positions;
+  };
+  for (const char* solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd"}) {
+    EXPECT_NE(finalPositions(solver, true), finalPositions(solver, false)) << solver;
+  }
+}
+
+}  // namespace
+}  // namespace tether

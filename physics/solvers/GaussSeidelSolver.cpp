@@ -16,11 +16,12 @@ namespace {
 template <int D>
 void sweep(SolverContext<D>& context, const std::vector<int>& order) {
   const size_t count = context.rows.size();
+  const bool accumulate = context.settings.accumulate;
   for (size_t k = 0; k < count; ++k) {
     const size_t i = order.empty() ? k : size_t(order[k]);
     const Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, context.bodies);
-    updateRow(context, i, jv, -(row.effectiveMass * rowVelocityError(row, jv)));
+    updateRow(context, i, jv, -(row.effectiveMass * rowVelocityError(row, jv)), accumulate);
   }
 }
 

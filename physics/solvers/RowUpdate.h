@@ -62,11 +62,13 @@ template <class RowType, class Velocities>
 enum class JvAfter { Measured, OwnChangeOnly };
 
 // The update on the world's rows and bodies, reported to the trace when one listens.
-// jv is J v as the solver saw it.
+// jv is J v as the solver saw it; accumulate is context.settings.accumulate, read once
+// per sweep by the caller (not once per row through the reference). Inlined like
+// clampAndApply (the report, when traced, stays a call).
 template <int D>
-void updateRow(SolverContext<D>& context, size_t i, double jv, double increment,
+[[gnu::always_inline]] inline void updateRow(SolverContext<D>& context, size_t i, double jv, double increment, bool accumulate,
                JvAfter after = JvAfter::Measured) {
-  const ClampedLambda next = clampAndApply(context.rows, i, increment, context.settings.accumulate, context.bodies);
+  const ClampedLambda next = clampAndApply(context.rows, i, increment, accumulate, context.bodies);
   if (context.trace) {
     const Row<D>& row = context.rows[i];
     const double jvAfter = after == JvAfter::Measured ? jacobianTimesVelocity<D>(row, context.bodies)

@@ -43,6 +43,7 @@ template <int D>
 template <bool UseBias>
 void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
+  const bool accumulate = context.settings.accumulate;
   for (size_t i = 0; i < context.rows.size(); ++i) {
     const Row<D>& row = context.rows[i];
     const double jv = jacobianTimesVelocity<D>(row, bodies);
@@ -57,7 +58,7 @@ void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
     } else {
       delta = -row.effectiveMass * (jv - row.rate);  // rigid and unbiased (a moving target still moves)
     }
-    updateRow(context, i, jv, delta);
+    updateRow(context, i, jv, delta, accumulate);
   }
 }
 

@@ -21,6 +21,7 @@ void XpbdSolver<D>::iterate(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
   const double h = context.h;
   const double alphaTilde = context.settings.compliance / (h * h);
+  const bool accumulate = context.settings.accumulate;
   for (size_t i = 0; i < context.rows.size(); ++i) {
     const Row<D>& row = context.rows[i];
     if (row.effectiveMass == 0.0) continue;  // nothing can move along it (a released rope)
@@ -33,7 +34,7 @@ void XpbdSolver<D>::iterate(SolverContext<D>& context) {
     // C(x + h v) + alpha~ lambda_pos, over (K + alpha~), in position units; divided by h
     // this is delta lambda = -(J v + b + (gamma + alpha~) lambda) / (K + alpha~).
     const double deltaPosition = -(h * rowVelocityError(row, jv) + alpha * row.lambda * h) / (K + alpha);
-    updateRow(context, i, jv, deltaPosition / h);
+    updateRow(context, i, jv, deltaPosition / h, accumulate);
   }
 }
 

@@ -8,6 +8,7 @@ add_library(tether_physics
   solvers/DirectSolver.cpp
   solvers/ExactRowSolve.cpp
   solvers/GaussSeidelSolver.cpp
+  solvers/RowColouring.cpp
   solvers/JacobiSolver.cpp
   solvers/SoftStepSolver.cpp
   solvers/TreeElimination.cpp

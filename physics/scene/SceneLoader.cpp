@@ -143,8 +143,8 @@ class SceneBuilder {
       s.accumulate = solver.boolean("accumulate").value_or(s.accumulate);
       s.projectPositions = solver.boolean("project_positions").value_or(s.projectPositions);
       if (auto order = solver.string("order")) {
-        if (*order != "forward" && *order != "reverse" && *order != "shuffled") {
-          solver.failValue("order", "\"forward\", \"reverse\" or \"shuffled\"", *order);
+        if (*order != "forward" && *order != "reverse" && *order != "shuffled" && *order != "colour") {
+          solver.failValue("order", "\"forward\", \"reverse\", \"shuffled\" or \"colour\"", *order);
         }
         s.order = *order;
       }

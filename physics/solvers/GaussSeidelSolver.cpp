@@ -5,41 +5,37 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "physics/solvers/RowReport.h"
+#include "physics/solvers/RowUpdate.h"
 
 namespace tether {
 
 namespace {
 
 // One sweep over the rows in the given order (empty: forward), each solved against the
-// velocities the rows before it left. Traced is a compile-time switch, so the untraced
-// loop has no trace code in it.
-template <bool Traced, int D>
+// velocities the rows before it left: delta lambda = -effectiveMass (J v + b + gamma lambda).
+template <int D>
 void sweep(SolverContext<D>& context, const std::vector<int>& order) {
-  const std::span<Body<D>> bodies = context.bodies;
-  const bool accumulate = context.settings.accumulate;
   const size_t count = context.rows.size();
+  const bool accumulate = context.settings.accumulate;
   for (size_t k = 0; k < count; ++k) {
     const size_t i = order.empty() ? k : size_t(order[k]);
-    limitFriction(context.rows, i);
-    Row<D>& row = context.rows[i];
-    const double jv = jacobianTimesVelocity<D>(row, bodies);
-    double unclamped, clamped;
-    if (accumulate) {
-      unclamped = row.lambda - row.effectiveMass * rowVelocityError(row, jv);
-      clamped = std::clamp(unclamped, row.lower, row.upper);
-    } else {  // clamp the increment alone, as if this iteration were the first
-      unclamped = -row.effectiveMass * rowVelocityError(row, jv);
-      clamped = std::clamp(unclamped, row.lower, row.upper);
-      unclamped += row.lambda;
-      clamped += row.lambda;
-    }
-    const double deltaLambda = clamped - row.lambda;
-    row.lambda = clamped;
-    applyImpulse(row, deltaLambda, bodies);
-    if constexpr (Traced) {
-      reportRow(context, int(i), row, jv, deltaLambda, clamped != unclamped, jacobianTimesVelocity<D>(row, bodies));
-    }
+    const Row<D>& row = context.rows[i];
+    const double jv = jacobianTimesVelocity<D>(row, context.bodies);
+    updateRow(context, i, jv, -(row.effectiveMass * rowVelocityError(row, jv)), accumulate);
+  }
+}
+
+// The same sweep over the compact rows and velocities (HotRow.h), in sweep order. Each
+// row's new lambda also goes to its Row as it is made: those stores overlap the
+// arithmetic, where a pass of their own after the sweep would wait for memory.
+template <bool Accumulate, int D>
+void sweepHot(std::span<HotRow<D>> hot, std::span<BodyVelocity<D>> velocities, std::span<Row<D>> rows,
+              std::span<const int> order) {
+  for (size_t k = 0; k < hot.size(); ++k) {
+    const HotRow<D>& row = hot[k];
+    const double jv = jacobianTimesVelocity(row, velocities[size_t(row.bodyA)], velocities[size_t(row.bodyB)]);
+    clampAndApply(hot, k, -(row.effectiveMass * rowVelocityError(row, jv)), Accumulate, velocities);
+    writeBackHotRow(row, rows[order.empty() ? k : size_t(order[k])]);
   }
 }
 
@@ -48,9 +44,16 @@ void sweep(SolverContext<D>& context, const std::vector<int>& order) {
 template <int D>
 void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
   Solver<D>::prepare(context);
+  prepared_ = true;
+  hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
   const std::string& order = context.settings.order;
   if (order == "forward") {
     order_.clear();
+    return;
+  }
+  if (order == "colour") {  // coloured again only when the rows' bodies change
+    colouring_.update(context.rows, context.bodies);
+    order_.assign(colouring_.order().begin(), colouring_.order().end());
     return;
   }
   order_.resize(context.rows.size());
@@ -94,10 +97,51 @@ void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
   text >> shuffle_;
 }
 
+// The compact copy of the rows and velocities (HotRow.h); with warm start, also
+// Solver::warmStart's impulses J^T lambda, applied on the copy as each row is gathered,
+// in the rows' own order as Solver::warmStart adds them (the same sums, the same bits).
+template <int D>
+void GaussSeidelSolver<D>::gatherHot(SolverContext<D>& context, bool warmStart) {
+  const size_t count = context.rows.size();
+  gatherVelocities<D>(context.bodies, velocities_);
+  placeRows(order_, count, positionOf_);
+  hotRows_.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    gatherHotRow<D>(context.rows, i, positionOf_, hotRows_);
+    const HotRow<D>& row = hotRows_[size_t(positionOf_[i])];
+    if (warmStart && row.lambda != 0.0) {
+      applyImpulse(row, row.lambda, velocities_[size_t(row.bodyA)], velocities_[size_t(row.bodyB)]);
+    }
+  }
+  hotRowsFrom_ = context.rows.data();
+  velocitiesFrom_ = context.bodies.data();
+  hotIsCurrent_ = true;
+}
+
+template <int D>
+void GaussSeidelSolver<D>::warmStart(SolverContext<D>& context) {
+  if (!prepared_) {
+    Solver<D>::warmStart(context);
+    return;
+  }
+  gatherHot(context, true);
+  writeBackVelocities<D>(velocities_, context.bodies);
+}
+
 template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
-  if (context.trace) sweep<true>(context, order_);
-  else sweep<false>(context, order_);
+  if (context.trace || !prepared_) {  // row by row on the Rows themselves
+    sweep(context, order_);
+    hotIsCurrent_ = false;  // the Rows and Bodies moved on without the compact copy
+    return;
+  }
+  if (!hotIsCurrent_ || hotRowsFrom_ != context.rows.data() || hotRows_.size() != context.rows.size() ||
+      velocitiesFrom_ != context.bodies.data() || velocities_.size() != context.bodies.size()) {
+    gatherHot(context, false);
+  }
+  if (context.settings.accumulate) sweepHot<true, D>(hotRows_, velocities_, context.rows, order_);
+  else sweepHot<false, D>(hotRows_, velocities_, context.rows, order_);
+  writeBackVelocities<D>(velocities_, context.bodies);
 }
 
 template <int D>

@@ -26,8 +26,9 @@ struct SolverSettings {
   // direct: after the positions move, Newton steps that project them onto C(x) = 0 (at
   // most DirectSolver::maxNewtonSteps of them; off to watch the velocity solve drift)
   bool projectPositions = true;
-  bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment)
-  std::string order = "forward";  // gauss-seidel: forward, reverse or shuffled
+  bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment);
+                                  // every iterative solver but the tutorial's (RowUpdate.h)
+  std::string order = "forward";  // gauss-seidel: forward, reverse, shuffled or colour
   unsigned seed = 1;              // gauss-seidel, shuffled order
   double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied
   double hertz = 60.0;            // soft-step: stiffness of the soft constraint

@@ -24,7 +24,7 @@ struct SimulationOptions {
   std::optional<int> positionIterations;
   std::optional<bool> accumulate;
   std::optional<bool> projectPositions;  // direct solver
-  std::optional<std::string> order;  // forward, reverse or shuffled
+  std::optional<std::string> order;  // forward, reverse, shuffled or colour
   std::optional<unsigned> seed;
   std::optional<double> relaxation;
   std::optional<double> hertz;

@@ -119,6 +119,11 @@ const std::map<std::string, std::string>& changedOnPurpose() {
       // and Newton steps projecting the positions after every substep.
       {"direct default", "tree elimination and position projection"},
       {"direct substeps-4", "tree elimination and position projection"},
+      // Not a change of the math: clamping each increment, the cradle diverges (its state
+      // is not finite from step 51 on), and which NaN bits a non-finite state holds
+      // depends on how the compiler ordered the operands of an addition (inlining
+      // RowUpdate.h's shared update moved them), not on the arithmetic.
+      {"newtons_cradle gauss-seidel increments", "diverges (NaN): the NaN's bits are not the math's"},
   };
   return changed;
 }

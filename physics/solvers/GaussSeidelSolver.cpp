@@ -44,9 +44,9 @@ void sweepHot(std::span<HotRow<D>> hot, std::span<BodyVelocity<D>> velocities, s
 template <int D>
 void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
   Solver<D>::prepare(context);
-  prepared_ = true;
-  hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
   const std::string& order = context.settings.order;
+  prepared_ = order == "colour";
+  hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
   if (order == "forward") {
     order_.clear();
     return;

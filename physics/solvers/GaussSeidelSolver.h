@@ -56,7 +56,10 @@ class GaussSeidelSolver : public Solver<D> {
   std::vector<HotRow<D>> hotRows_;
   std::vector<BodyVelocity<D>> velocities_;
   std::vector<int> positionOf_;  // scratch: where each row went in hotRows_
-  bool prepared_ = false;        // prepare() ran: the substep's rows are known
+  // prepare() ran for the colour order: the substep's rows are known and the sweep uses
+  // the compact copy. (In chain order a row waits for the velocity the row before it
+  // wrote, and the copy brings nothing: the other orders sweep the Rows themselves.)
+  bool prepared_ = false;
   bool hotIsCurrent_ = false;    // hotRows_ and velocities_ hold the rows' and bodies' values
   const Row<D>* hotRowsFrom_ = nullptr;  // the rows and bodies they were gathered from
   const Body<D>* velocitiesFrom_ = nullptr;

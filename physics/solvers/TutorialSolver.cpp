@@ -16,11 +16,6 @@ void TutorialSolver<D>::prepare(SolverContext<D>& context) {
   }
 }
 
-template <int D>
-void TutorialSolver<D>::warmStart(SolverContext<D>& context) {
-  for (Row<D>& row : context.rows) row.lambda = 0.0;
-}
-
 // The course's loop as written (linear parts of J only, the increment clamped, then the
 // sum): it keeps its own loop instead of the row update the other solvers share
 // (RowUpdate.h), so that it reads line for line like the tutorial.

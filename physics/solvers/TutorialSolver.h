@@ -34,7 +34,8 @@ class TutorialSolver final : public Solver<D> {
 
   const char* name() const override { return "tutorial"; }
   void prepare(SolverContext<D>& context) override;
-  void warmStart(SolverContext<D>& context) override;
+  // The tutorial's loop starts every step from lambda = 0.
+  bool warmStarts() const override { return false; }
   void iterate(SolverContext<D>& context) override;
 };
 

@@ -12,11 +12,6 @@ void XpbdSolver<D>::prepare(SolverContext<D>& context) {
 }
 
 template <int D>
-void XpbdSolver<D>::warmStart(SolverContext<D>& context) {
-  for (Row<D>& row : context.rows) row.lambda = 0.0;
-}
-
-template <int D>
 void XpbdSolver<D>::iterate(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
   const double h = context.h;

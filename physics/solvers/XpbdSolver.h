@@ -25,7 +25,8 @@ class XpbdSolver final : public Solver<D> {
  public:
   const char* name() const override { return "xpbd"; }
   void prepare(SolverContext<D>& context) override;
-  void warmStart(SolverContext<D>& context) override;
+  // Each substep starts from lambda = 0 (XPBD has no warm start).
+  bool warmStarts() const override { return false; }
   void iterate(SolverContext<D>& context) override;
 };
 

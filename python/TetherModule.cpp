@@ -124,11 +124,11 @@ py::dict settingsDict(const PythonWorld& world) {
   settings["substeps"] = s.substeps;
   settings["beta"] = s.beta;
   settings["warm_start"] = s.warmStart;
-  settings["stabilisation"] = s.stabilisation;
+  settings["stabilisation"] = nameOf(s.stabilisation);
   settings["position_iterations"] = s.positionIterations;
   settings["accumulate"] = s.accumulate;
   settings["project_positions"] = s.projectPositions;
-  settings["order"] = s.order;
+  settings["order"] = nameOf(s.order);
   settings["seed"] = s.seed;
   settings["relaxation"] = s.relaxation;
   settings["hertz"] = s.hertz;

@@ -10,16 +10,16 @@ namespace tether {
 namespace {
 
 template <int D>
-using Vec = typename Space<D>::Vec;
+using VecOf = typename Space<D>::Vec;
 
 // Distance along the ray to the body's surface and the surface normal there, if hit.
 template <int D>
-bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction, double& t, Vec<D>& normal) {
+bool hitBody(const Body<D>& body, const VecOf<D>& origin, const VecOf<D>& direction, double& t, VecOf<D>& normal) {
   switch (body.shape.type) {
     case ShapeType::Box: {
-      const Vec<D> o = body.localPoint(origin);
-      const Vec<D> d = Space<D>::inverseRotate(body.rotation, direction);
-      const Vec<D>& h = body.shape.halfExtents;
+      const VecOf<D> o = body.localPoint(origin);
+      const VecOf<D> d = Space<D>::inverseRotate(body.rotation, direction);
+      const VecOf<D>& h = body.shape.halfExtents;
       double enter = 0.0, exit = std::numeric_limits<double>::infinity();
       int enterAxis = -1;
       for (int k = 0; k < D; ++k) {
@@ -34,14 +34,14 @@ bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction,
         if (enter > exit) return false;
       }
       if (enterAxis < 0) return false;  // the origin is inside the box
-      Vec<D> n = Vec<D>::Zero();
+      VecOf<D> n = VecOf<D>::Zero();
       n[enterAxis] = d[enterAxis] > 0.0 ? -1.0 : 1.0;
       t = enter;
       normal = body.arm(n);
       return true;
     }
     case ShapeType::Sphere: {
-      const Vec<D> m = origin - body.position;
+      const VecOf<D> m = origin - body.position;
       const double b = m.dot(direction), c = m.squaredNorm() - body.shape.radius * body.shape.radius;
       if (c <= 0.0) return false;  // inside
       const double discriminant = b * b - c;
@@ -51,7 +51,7 @@ bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction,
       return true;
     }
     case ShapeType::Plane: {
-      const Vec<D> n = body.arm(body.shape.normal);
+      const VecOf<D> n = body.arm(body.shape.normal);
       const double height = (origin - body.position).dot(n), closing = -direction.dot(n);
       if (height <= 0.0 || closing <= 0.0) return false;
       t = height / closing;
@@ -64,17 +64,17 @@ bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction,
         // h = (o - a) . n >= 0, falls at -d . n > 0 per unit of t, so t = h / (-d . n);
         // the hit counts where it lands between the segment's ends.
         const SegmentChain& chain = *body.shape.chain;
-        const Vec<D> o = body.localPoint(origin);
-        const Vec<D> d = Space<D>::inverseRotate(body.rotation, direction);
+        const VecOf<D> o = body.localPoint(origin);
+        const VecOf<D> d = Space<D>::inverseRotate(body.rotation, direction);
         bool hit = false;
         for (int k = 0; k < chain.segmentCount(); ++k) {
-          const Vec<D>& a = chain.segmentStart(k);
-          const Vec<D>& n = chain.normals[size_t(k)];
+          const VecOf<D>& a = chain.segmentStart(k);
+          const VecOf<D>& n = chain.normals[size_t(k)];
           const double height = (o - a).dot(n), closing = -d.dot(n);
           if (height < 0.0 || closing <= 0.0) continue;
           const double along = height / closing;
           if (hit && along >= t) continue;
-          const Vec<D> e = chain.segmentEnd(k) - a;
+          const VecOf<D> e = chain.segmentEnd(k) - a;
           const double u = (o + along * d - a).dot(e) / e.squaredNorm();
           if (u < 0.0 || u > 1.0) continue;
           hit = true;
@@ -93,21 +93,21 @@ bool hitBody(const Body<D>& body, const Vec<D>& origin, const Vec<D>& direction,
 }  // namespace
 
 template <int D>
-std::optional<RayHit<D>> rayCast(std::span<const Body<D>> bodies, const Vec<D>& origin, const Vec<D>& direction,
+std::optional<RayHit<D>> rayCast(std::span<const Body<D>> bodies, const VecOf<D>& origin, const VecOf<D>& direction,
                                  double maxDistance, int ignore, bool staticOnly) {
   std::optional<RayHit<D>> best;
   for (size_t i = 0; i < bodies.size(); ++i) {
     const Body<D>& body = bodies[i];
     if (int(i) == ignore || !body.collides || (staticOnly && !body.isStatic())) continue;
     double t = 0.0;
-    Vec<D> normal;
+    VecOf<D> normal;
     if (!hitBody(body, origin, direction, t, normal) || t > maxDistance) continue;
-    if (!best || t < best->distance) best = RayHit<D>{int(i), t, Vec<D>(origin + t * direction), normal};
+    if (!best || t < best->distance) best = RayHit<D>{int(i), t, VecOf<D>(origin + t * direction), normal};
   }
   return best;
 }
 
-template std::optional<RayHit<2>> rayCast<2>(std::span<const Body<2>>, const Vec<2>&, const Vec<2>&, double, int, bool);
-template std::optional<RayHit<3>> rayCast<3>(std::span<const Body<3>>, const Vec<3>&, const Vec<3>&, double, int, bool);
+template std::optional<RayHit<2>> rayCast<2>(std::span<const Body<2>>, const VecOf<2>&, const VecOf<2>&, double, int, bool);
+template std::optional<RayHit<3>> rayCast<3>(std::span<const Body<3>>, const VecOf<3>&, const VecOf<3>&, double, int, bool);
 
 }  // namespace tether

@@ -134,19 +134,17 @@ class SceneBuilder {
       s.slop = solver.nonNegative("slop").value_or(s.slop);
       s.warmStart = solver.boolean("warm_start").value_or(s.warmStart);
       if (auto stabilisation = solver.string("stabilisation")) {
-        if (*stabilisation != "baumgarte" && *stabilisation != "none" && *stabilisation != "position") {
-          solver.failValue("stabilisation", "\"baumgarte\", \"none\" or \"position\"", *stabilisation);
-        }
-        s.stabilisation = *stabilisation;
+        const auto choice = choiceNamed(*stabilisation, stabilisationNames);
+        if (!choice) solver.failValue("stabilisation", listOfNames(stabilisationNames), *stabilisation);
+        s.stabilisation = *choice;
       }
       s.positionIterations = solver.integer("position_iterations", 0, maxPositionIterations).value_or(s.positionIterations);
       s.accumulate = solver.boolean("accumulate").value_or(s.accumulate);
       s.projectPositions = solver.boolean("project_positions").value_or(s.projectPositions);
       if (auto order = solver.string("order")) {
-        if (*order != "forward" && *order != "reverse" && *order != "shuffled" && *order != "colour") {
-          solver.failValue("order", "\"forward\", \"reverse\", \"shuffled\" or \"colour\"", *order);
-        }
-        s.order = *order;
+        const auto choice = choiceNamed(*order, rowOrderNames);
+        if (!choice) solver.failValue("order", listOfNames(rowOrderNames), *order);
+        s.order = *choice;
       }
       s.seed = unsigned(solver.integer("seed", 0).value_or(int(s.seed)));
       s.relaxation = solver.inRange("relaxation", 0.0, 2.0).value_or(s.relaxation);

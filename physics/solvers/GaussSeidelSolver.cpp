@@ -44,21 +44,21 @@ void sweepHot(std::span<HotRow<D>> hot, std::span<BodyVelocity<D>> velocities, s
 template <int D>
 void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
   Solver<D>::prepare(context);
-  const std::string& order = context.settings.order;
-  prepared_ = order == "colour";
+  const RowOrder order = context.settings.order;
+  prepared_ = order == RowOrder::Colour;
   hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
-  if (order == "forward") {
+  if (order == RowOrder::Forward) {
     order_.clear();
     return;
   }
-  if (order == "colour") {  // coloured again only when the rows' bodies change
+  if (order == RowOrder::Colour) {  // coloured again only when the rows' bodies change
     colouring_.update(context.rows, context.bodies);
     order_.assign(colouring_.order().begin(), colouring_.order().end());
     return;
   }
   order_.resize(context.rows.size());
   std::iota(order_.begin(), order_.end(), 0);
-  if (order == "reverse") {
+  if (order == RowOrder::Reverse) {
     std::reverse(order_.begin(), order_.end());
   } else {  // shuffled: Fisher-Yates from our own generator (std::shuffle may differ by library)
     if (!seeded_ || seed_ != context.settings.seed) {

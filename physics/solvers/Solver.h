@@ -45,7 +45,7 @@ class Solver {
   // Default stabilisation, as the settings choose: Baumgarte with beta and slop, or no
   // bias at all ("none", "position"; a slack limit keeps its speculative bias C / h).
   virtual void prepare(SolverContext<D>& context) {
-    const bool baumgarte = context.settings.stabilisation == "baumgarte";
+    const bool baumgarte = context.settings.stabilisation == Stabilisation::Baumgarte;
     const double beta = baumgarte ? context.settings.beta : 0.0;
     const double slop = baumgarte ? context.settings.slop : 0.0;
     for (Row<D>& row : context.rows) row.bias = baumgarteBias(row.kind, row.C, beta, slop, context.h);
@@ -74,7 +74,7 @@ class Solver {
   // Position iterations after the positions have moved (PositionIterations.h): how many,
   // and one of them. By default nonlinear Gauss-Seidel, with "position" stabilisation.
   virtual int positionIterations(const SolverSettings& settings) const {
-    return settings.stabilisation == "position" ? settings.positionIterations : 0;
+    return settings.stabilisation == Stabilisation::Position ? settings.positionIterations : 0;
   }
   virtual void projectPositions(PositionContext<D>& context) { nonlinearGaussSeidelIteration(context); }
 };

@@ -2,9 +2,51 @@
 // The settings a scene file (or the command line) gives the solver. Each solver reads
 // the ones that concern it; the rest are ignored.
 
+#include <array>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace tether {
+
+// How position error is fed back: Baumgarte (beta, slop), none, or position (no bias;
+// nonlinear Gauss-Seidel position iterations after the positions move).
+enum class Stabilisation { Baumgarte, None, Position };
+// Gauss-Seidel's row order: as the scene lists the rows, the other way round, a new
+// shuffle every substep, or colour by colour of a graph colouring (RowColouring.h).
+enum class RowOrder { Forward, Reverse, Shuffled, Colour };
+
+// Each choice's name in scene files, on the command line and in Python.
+inline constexpr std::array<std::pair<Stabilisation, const char*>, 3> stabilisationNames{
+    {{Stabilisation::Baumgarte, "baumgarte"}, {Stabilisation::None, "none"}, {Stabilisation::Position, "position"}}};
+inline constexpr std::array<std::pair<RowOrder, const char*>, 4> rowOrderNames{
+    {{RowOrder::Forward, "forward"}, {RowOrder::Reverse, "reverse"}, {RowOrder::Shuffled, "shuffled"}, {RowOrder::Colour, "colour"}}};
+
+template <class Enum, size_t N>
+const char* nameOf(Enum value, const std::array<std::pair<Enum, const char*>, N>& names) {
+  for (const auto& [choice, name] : names) {
+    if (choice == value) return name;
+  }
+  return "?";
+}
+template <class Enum, size_t N>
+std::optional<Enum> choiceNamed(std::string_view text, const std::array<std::pair<Enum, const char*>, N>& names) {
+  for (const auto& [choice, name] : names) {
+    if (text == name) return choice;
+  }
+  return std::nullopt;
+}
+// "a", "b" or "c" (or without the quotes): the names for a message.
+template <class Enum, size_t N>
+std::string listOfNames(const std::array<std::pair<Enum, const char*>, N>& names, bool quoted = true) {
+  const std::string quote = quoted ? "\"" : "";
+  std::string text;
+  for (size_t i = 0; i < N; ++i) text += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + quote + names[i].second + quote;
+  return text;
+}
+inline const char* nameOf(Stabilisation s) { return nameOf(s, stabilisationNames); }
+inline const char* nameOf(RowOrder o) { return nameOf(o, rowOrderNames); }
 
 // The most a scene file or the command line may ask for: beyond them a step takes longer
 // than anyone waits for, and a typo (1e9 iterations) would hang the program.
@@ -19,16 +61,14 @@ struct SolverSettings {
   double beta = 0.1;      // Baumgarte factor: the fraction of C removed per substep
   double slop = 0.0;      // |C| (metres or radians) tolerated before the bias acts
   bool warmStart = true;  // start each substep from the previous substep's lambda
-  // How position error is fed back: "baumgarte" (beta, slop), "none", or "position"
-  // (no bias; nonlinear Gauss-Seidel position iterations after the positions move).
-  std::string stabilisation = "baumgarte";
-  int positionIterations = 3;     // with "position" stabilisation
+  Stabilisation stabilisation = Stabilisation::Baumgarte;
+  int positionIterations = 3;     // with position stabilisation
   // direct: after the positions move, Newton steps that project them onto C(x) = 0 (at
   // most DirectSolver::maxNewtonSteps of them; off to watch the velocity solve drift)
   bool projectPositions = true;
   bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment);
                                   // every iterative solver but the tutorial's (RowUpdate.h)
-  std::string order = "forward";  // gauss-seidel: forward, reverse, shuffled or colour
+  RowOrder order = RowOrder::Forward;  // gauss-seidel
   unsigned seed = 1;              // gauss-seidel, shuffled order
   double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied
   double hertz = 60.0;            // soft-step: stiffness of the soft constraint

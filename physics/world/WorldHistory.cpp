@@ -26,9 +26,7 @@ size_t WorldHistory<D>::estimateBytes(const WorldState<D>& state, const WorldSet
                  heapBytes(state.controllers) + heapBytes(state.solver);
   for (const ConstraintState& c : state.constraints) bytes += heapBytes(c.own);
   for (const OwnState& c : state.controllers) bytes += heapBytes(c);
-  for (const std::string* text : {&settings.solver.type, &settings.solver.stabilisation, &settings.solver.order}) {
-    bytes += heapBytes(*text);
-  }
+  bytes += heapBytes(settings.solver.type);
   return bytes;
 }
 

@@ -27,7 +27,7 @@ TetherSimulation<D>::TetherSimulation(World<D> world, const Contender& contender
     : world_(std::move(world)) {
   WorldSettings<D> settings = world_.settings();
   settings.solver.type = contender.solver;
-  if (!contender.order.empty()) settings.solver.order = contender.order;
+  if (!contender.order.empty()) settings.solver.order = choiceNamed(contender.order, rowOrderNames).value();
   settings.solver.iterations = effort.iterations;
   settings.solver.substeps = effort.substeps;
   if (effort.positionIterations > 0) settings.solver.positionIterations = effort.positionIterations;

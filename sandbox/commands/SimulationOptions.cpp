@@ -55,11 +55,11 @@ void checkSimulationOptions(const SimulationOptions& o) {
   checkRange(o.hertz, "--hertz", 0.0, 1e12, true);
   checkRange(o.dampingRatio, "--damping-ratio", 0.0, 1e6);
   checkRange(o.compliance, "--compliance", 0.0, 1e12);
-  if (o.stabilisation && *o.stabilisation != "baumgarte" && *o.stabilisation != "none" && *o.stabilisation != "position") {
-    usage("--stabilisation: expected baumgarte, none or position, got '" + *o.stabilisation + "'");
+  if (o.stabilisation && !choiceNamed(*o.stabilisation, stabilisationNames)) {
+    usage("--stabilisation: expected " + listOfNames(stabilisationNames, false) + ", got '" + *o.stabilisation + "'");
   }
-  if (o.order && *o.order != "forward" && *o.order != "reverse" && *o.order != "shuffled" && *o.order != "colour") {
-    usage("--order: expected forward, reverse, shuffled or colour, got '" + *o.order + "'");
+  if (o.order && !choiceNamed(*o.order, rowOrderNames)) {
+    usage("--order: expected " + listOfNames(rowOrderNames, false) + ", got '" + *o.order + "'");
   }
 }
 
@@ -73,11 +73,11 @@ WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const
   solver.substeps = o.substeps.value_or(solver.substeps);
   solver.beta = o.beta.value_or(solver.beta);
   solver.warmStart = o.warmStart.value_or(solver.warmStart);
-  solver.stabilisation = o.stabilisation.value_or(solver.stabilisation);
+  if (o.stabilisation) solver.stabilisation = choiceNamed(*o.stabilisation, stabilisationNames).value_or(solver.stabilisation);
   solver.positionIterations = o.positionIterations.value_or(solver.positionIterations);
   solver.accumulate = o.accumulate.value_or(solver.accumulate);
   solver.projectPositions = o.projectPositions.value_or(solver.projectPositions);
-  solver.order = o.order.value_or(solver.order);
+  if (o.order) solver.order = choiceNamed(*o.order, rowOrderNames).value_or(solver.order);
   solver.seed = o.seed.value_or(solver.seed);
   solver.relaxation = o.relaxation.value_or(solver.relaxation);
   solver.hertz = o.hertz.value_or(solver.hertz);

@@ -178,8 +178,8 @@ struct ViewSession::State {
     simulation.warmStart = controls.solver.warmStart;
     simulation.accumulate = controls.solver.accumulate;
     simulation.projectPositions = controls.solver.projectPositions;
-    simulation.order = controls.solver.order;
-    simulation.stabilisation = controls.solver.stabilisation;
+    simulation.order = nameOf(controls.solver.order);
+    simulation.stabilisation = nameOf(controls.solver.stabilisation);
     if (!pane.solver.empty()) simulation.solver = pane.solver;
     return simulation;
   }

@@ -23,6 +23,17 @@ bool nameCombo(const char* label, std::string& current, const std::vector<std::s
   return changed;
 }
 
+// The same for a setting with named choices (SolverSettings.h).
+template <class Enum, size_t N>
+bool choiceCombo(const char* label, Enum& current, const std::array<std::pair<Enum, const char*>, N>& names) {
+  std::string name = nameOf(current, names);
+  std::vector<std::string> list;
+  for (const auto& choice : names) list.emplace_back(choice.second);
+  if (!nameCombo(label, name, list)) return false;
+  current = choiceNamed(name, names).value_or(current);
+  return true;
+}
+
 }  // namespace
 
 void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vector<std::string>& sceneIds,
@@ -71,10 +82,8 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   ImGui::SameLine();
   c.solverChanged |= ImGui::Checkbox("accumulate", &c.solver.accumulate);
   if (c.solver.type == "direct") c.solverChanged |= ImGui::Checkbox("project positions", &c.solver.projectPositions);
-  static const std::vector<std::string> orders = {"forward", "reverse", "shuffled", "colour"};
-  static const std::vector<std::string> stabilisations = {"baumgarte", "none", "position"};
-  c.solverChanged |= nameCombo("order", c.solver.order, orders);
-  c.solverChanged |= nameCombo("stabilisation", c.solver.stabilisation, stabilisations);
+  c.solverChanged |= choiceCombo("order", c.solver.order, rowOrderNames);
+  c.solverChanged |= choiceCombo("stabilisation", c.solver.stabilisation, stabilisationNames);
 
   ImGui::Separator();
   int colourBy = int(c.draw.colourBy);

@@ -64,7 +64,7 @@ template <class SolverType>
 void sweep(benchmark::State& state, const char* order = "forward") {
   ChainRows chain = chainRows(int(state.range(0)));
   SolverSettings settings;
-  settings.order = order;
+  settings.order = choiceNamed(std::string_view(order), rowOrderNames).value();
   SolverType solver;
   SolverContext<2> context{chain.rows, chain.bodies, settings, 1.0 / 60.0};
   solver.prepare(context);

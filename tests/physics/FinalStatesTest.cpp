@@ -71,10 +71,10 @@ struct RunSpec {
 
 void applyVariant(SolverSettings& s, const std::string& variant) {
   if (variant == "warm-start-off") s.warmStart = false;
-  if (variant == "shuffled") s.order = "shuffled";
-  if (variant == "reverse") s.order = "reverse";
+  if (variant == "shuffled") s.order = RowOrder::Shuffled;
+  if (variant == "reverse") s.order = RowOrder::Reverse;
   if (variant == "increments") s.accumulate = false;
-  if (variant == "position") s.stabilisation = "position";
+  if (variant == "position") s.stabilisation = Stabilisation::Position;
   if (variant == "substeps-4") s.substeps = 4;
 }
 

@@ -24,7 +24,7 @@ using Vec = Eigen::Vector2d;
 
 WorldSettings<2> colourSettings(int iterations) {
   auto settings = settingsWith<2>({0.0, -9.81}, 1.0 / 60.0, iterations, 0.1, false);
-  settings.solver.order = "colour";
+  settings.solver.order = RowOrder::Colour;
   return settings;
 }
 
@@ -192,7 +192,7 @@ TEST(RowColouring, TracedAndUntracedSweepsAgreeToTheBit) {
     Scene scene = testing::loadBuiltinScene("crate_bridge");
     auto& world = std::get<World<2>>(scene.world);
     auto settings = world.settings();
-    settings.solver.order = "colour";
+    settings.solver.order = RowOrder::Colour;
     world.setSettings(settings);
     if (traced) world.setTraceSink(&sink);
     for (int i = 0; i < 120; ++i) world.step();

@@ -214,7 +214,7 @@ TEST(GaussSeidelOrder, EveryOrderConvergesAndShuffledRepeats) {
   auto finalGap = [](const std::string& order, unsigned seed) {
     World<2> world = swingingChain(8, "gauss-seidel", 1500);
     auto settings = world.settings();
-    settings.solver.order = order;
+    settings.solver.order = choiceNamed(order, rowOrderNames).value();
     settings.solver.seed = seed;
     world.setSettings(settings);
     for (int i = 0; i < 5; ++i) world.step();

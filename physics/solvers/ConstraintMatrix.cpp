@@ -173,35 +173,82 @@ void ConstraintMatrix<D>::findTreeOrder(std::span<const Row<D>> rows, std::span<
     edgesOfBody[size_t(edges[e].b)].push_back(int(e));
   }
   treeOrder_ = isolated;
-  auto emitEdge = [&](int e) {
-    for (int k = edges[size_t(e)].first; k < edges[size_t(e)].last; ++k) treeOrder_.push_back(std::get<2>(joining[size_t(k)]));
+  // Each tree is rooted at its centre (the middle of its longest path), and the subtrees
+  // hanging from the centre are eliminated interleaved, a row of each in turn: rows of
+  // different subtrees share no body, so consecutive eliminations do not wait for each
+  // other (a chain's elimination is otherwise one long chain of dependent divisions),
+  // and the order still has no fill.
+  auto otherEnd = [&](int e, int body) { return edges[size_t(e)].a == body ? edges[size_t(e)].b : edges[size_t(e)].a; };
+  std::vector<int> distance(bodies.size(), -1), towards(bodies.size(), -1), reached, queue;
+  // The body farthest from `from` (breadth first), with each body's edge towards `from`.
+  auto farthest = [&](int from) {
+    for (int body : reached) distance[size_t(body)] = -1;
+    reached.assign(1, from);
+    queue.assign(1, from);
+    distance[size_t(from)] = 0;
+    towards[size_t(from)] = -1;
+    int far = from;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int body = queue[q];
+      if (distance[size_t(body)] > distance[size_t(far)]) far = body;
+      for (int e : edgesOfBody[size_t(body)]) {
+        const int next = otherEnd(e, body);
+        if (distance[size_t(next)] >= 0) continue;
+        distance[size_t(next)] = distance[size_t(body)] + 1;
+        towards[size_t(next)] = e;
+        queue.push_back(next);
+        reached.push_back(next);
+      }
+    }
+    return far;
   };
-  // Depth first from each tree's lowest body, without recursion (chains are long).
+  // Post-order of the subtree below `top` (entered through parentEdge), then that edge's
+  // rows; depth first without recursion (chains are long).
   struct Visit {
     int body, next, parentEdge;
   };
-  std::vector<char> visited(bodies.size(), 0);
   std::vector<Visit> stack;
-  for (size_t start = 0; start < bodies.size(); ++start) {
-    if (visited[start] || (edgesOfBody[start].empty() && hanging[start].empty())) continue;
-    visited[start] = 1;
-    stack.push_back({int(start), 0, -1});
+  auto subtreeOrder = [&](int top, int parentEdge, std::vector<int>& out) {
+    stack.push_back({top, 0, parentEdge});
     while (!stack.empty()) {
-      Visit& top = stack.back();
-      const std::vector<int>& list = edgesOfBody[size_t(top.body)];
-      if (top.next < int(list.size())) {
-        const int e = list[size_t(top.next++)];
-        if (e == top.parentEdge) continue;
-        const int other = edges[size_t(e)].a == top.body ? edges[size_t(e)].b : edges[size_t(e)].a;
-        visited[size_t(other)] = 1;
-        stack.push_back({other, 0, e});
+      Visit& visit = stack.back();
+      const std::vector<int>& list = edgesOfBody[size_t(visit.body)];
+      if (visit.next < int(list.size())) {
+        const int e = list[size_t(visit.next++)];
+        if (e != visit.parentEdge) stack.push_back({otherEnd(e, visit.body), 0, e});
         continue;
       }
-      for (int r : hanging[size_t(top.body)]) treeOrder_.push_back(r);
-      const int up = top.parentEdge;
+      for (int r : hanging[size_t(visit.body)]) out.push_back(r);
+      const int up = visit.parentEdge;
       stack.pop_back();
-      if (up >= 0) emitEdge(up);
+      if (up >= 0) {
+        for (int k = edges[size_t(up)].first; k < edges[size_t(up)].last; ++k) out.push_back(std::get<2>(joining[size_t(k)]));
+      }
     }
+  };
+  std::vector<char> done(bodies.size(), 0);
+  std::vector<std::vector<int>> branches;
+  for (size_t start = 0; start < bodies.size(); ++start) {
+    if (done[start] || (edgesOfBody[start].empty() && hanging[start].empty())) continue;
+    const int end = farthest(farthest(int(start)));  // the longest path: end ... far
+    for (int body : reached) done[size_t(body)] = 1;
+    int centre = end;
+    for (int step = 0; step < distance[size_t(end)] / 2; ++step) centre = otherEnd(towards[size_t(centre)], centre);
+    branches.assign(edgesOfBody[size_t(centre)].size(), {});
+    for (size_t k = 0; k < branches.size(); ++k) {
+      const int e = edgesOfBody[size_t(centre)][k];
+      subtreeOrder(otherEnd(e, centre), e, branches[k]);
+    }
+    for (size_t position = 0, left = 1; left > 0; ++position) {  // a row of each branch in turn
+      left = 0;
+      for (const std::vector<int>& branch : branches) {
+        if (position < branch.size()) {
+          treeOrder_.push_back(branch[position]);
+          ++left;
+        }
+      }
+    }
+    for (int r : hanging[size_t(centre)]) treeOrder_.push_back(r);
   }
 }
 

@@ -6,24 +6,27 @@
 
 namespace tether {
 
-// The pattern (and its analysis) when the rows join other bodies than last time, then
-// K's values for these rows.
+// The pattern (and the analysis of the factorisation that will use it) when the rows
+// join other bodies than last time, then K's values for these rows.
 template <int D>
 void ExactRowSolve<D>::prepareMatrix(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
   if (K_.updatePattern(rows, bodies) || !analysed_) {
     const size_t n = rows.size();
-    if (!K_.treeOrder().empty()) tree_.analyse(K_.columnStart(), K_.rowIndex(), K_.treeOrder());
-    // The sparse path's matrix has the same pattern (lower triangle, CSC).
-    sparseK_.resize(Eigen::Index(n), Eigen::Index(n));
-    std::vector<Eigen::Triplet<double>> pattern;
-    pattern.reserve(K_.rowIndex().size());
-    for (size_t j = 0; j < n; ++j) {
-      for (int e = K_.columnStart()[j]; e < K_.columnStart()[j + 1]; ++e) pattern.emplace_back(K_.rowIndex()[size_t(e)], int(j), 1.0);
+    if (useTree()) {
+      tree_.analyse(K_.columnStart(), K_.rowIndex(), K_.treeOrder());
+    } else {
+      // The sparse path's matrix has the same pattern (lower triangle, CSC).
+      sparseK_.resize(Eigen::Index(n), Eigen::Index(n));
+      std::vector<Eigen::Triplet<double>> pattern;
+      pattern.reserve(K_.rowIndex().size());
+      for (size_t j = 0; j < n; ++j) {
+        for (int e = K_.columnStart()[j]; e < K_.columnStart()[j + 1]; ++e) pattern.emplace_back(K_.rowIndex()[size_t(e)], int(j), 1.0);
+      }
+      sparseK_.setFromTriplets(pattern.begin(), pattern.end());
+      sparseK_.makeCompressed();
+      if (!sparse_) sparse_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+      sparse_->analyzePattern(sparseK_);
     }
-    sparseK_.setFromTriplets(pattern.begin(), pattern.end());
-    sparseK_.makeCompressed();
-    if (!sparse_) sparse_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
-    sparse_->analyzePattern(sparseK_);
     for (auto* v : {&residual_, &lower_, &upper_, &start_, &rhs_, &delta_, &fixedDelta_, &product_}) v->resize(n);
     fixed_.resize(n);
     system_.resize(K_.values().size());

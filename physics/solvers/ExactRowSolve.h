@@ -47,7 +47,10 @@ class ExactRowSolve {
   // Whether the last solve eliminated along the tree (no loops) or used the sparse LDL^T.
   bool usedTreeElimination() const { return useTree() || K_.size() == 0; }
   // Which one to use; by default the tree when there is one (tests compare the two).
-  void setTreeEliminationAllowed(bool allowed) { treeAllowed_ = allowed; }
+  void setTreeEliminationAllowed(bool allowed) {
+    treeAllowed_ = allowed;
+    analysed_ = false;  // the other factorisation analyses the pattern at the next solve
+  }
 
  private:
   void prepareMatrix(std::span<const Row<D>> rows, std::span<const Body<D>> bodies);

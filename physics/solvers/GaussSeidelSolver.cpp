@@ -45,7 +45,7 @@ template <int D>
 void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
   Solver<D>::prepare(context);
   const RowOrder order = context.settings.order;
-  prepared_ = order == RowOrder::Colour;
+  sweepsCompactCopy_ = order == RowOrder::Colour;
   hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
   if (order == RowOrder::Forward) {
     order_.clear();
@@ -97,47 +97,30 @@ void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
   text >> shuffle_;
 }
 
-// The compact copy of the rows and velocities (HotRow.h); with warm start, also
-// Solver::warmStart's impulses J^T lambda, applied on the copy as each row is gathered,
-// in the rows' own order as Solver::warmStart adds them (the same sums, the same bits).
+// The compact copy of the rows and velocities (HotRow.h), from the Rows and Bodies as
+// they are (after the warm start, which Solver::warmStart applied to the Bodies).
 template <int D>
-void GaussSeidelSolver<D>::gatherHot(SolverContext<D>& context, bool warmStart) {
+void GaussSeidelSolver<D>::gatherHot(SolverContext<D>& context) {
   const size_t count = context.rows.size();
   gatherVelocities<D>(context.bodies, velocities_);
   placeRows(order_, count, positionOf_);
   hotRows_.resize(count);
-  for (size_t i = 0; i < count; ++i) {
-    gatherHotRow<D>(context.rows, i, positionOf_, hotRows_);
-    const HotRow<D>& row = hotRows_[size_t(positionOf_[i])];
-    if (warmStart && row.lambda != 0.0) {
-      applyImpulse(row, row.lambda, velocities_[size_t(row.bodyA)], velocities_[size_t(row.bodyB)]);
-    }
-  }
+  for (size_t i = 0; i < count; ++i) gatherHotRow<D>(context.rows, i, positionOf_, hotRows_);
   hotRowsFrom_ = context.rows.data();
   velocitiesFrom_ = context.bodies.data();
   hotIsCurrent_ = true;
 }
 
 template <int D>
-void GaussSeidelSolver<D>::warmStart(SolverContext<D>& context) {
-  if (!prepared_) {
-    Solver<D>::warmStart(context);
-    return;
-  }
-  gatherHot(context, true);
-  writeBackVelocities<D>(velocities_, context.bodies);
-}
-
-template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
-  if (context.trace || !prepared_) {  // row by row on the Rows themselves
+  if (context.trace || !sweepsCompactCopy_) {  // row by row on the Rows themselves
     sweep(context, order_);
     hotIsCurrent_ = false;  // the Rows and Bodies moved on without the compact copy
     return;
   }
   if (!hotIsCurrent_ || hotRowsFrom_ != context.rows.data() || hotRows_.size() != context.rows.size() ||
       velocitiesFrom_ != context.bodies.data() || velocities_.size() != context.bodies.size()) {
-    gatherHot(context, false);
+    gatherHot(context);
   }
   if (context.settings.accumulate) sweepHot<true, D>(hotRows_, velocities_, context.rows, order_);
   else sweepHot<false, D>(hotRows_, velocities_, context.rows, order_);

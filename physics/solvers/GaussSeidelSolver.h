@@ -18,11 +18,12 @@
 // each other's velocities). Every order converges to the same answer; how fast depends
 // on it.
 //
-// The sweep runs on a compact copy of the rows and velocities (HotRow.h), gathered at
-// the warm start (or the first iteration) after prepare() and written back within every
-// iteration; traced
-// iterations, and a solver never prepared (the direct solver's fallback), sweep the
-// Rows themselves. Between iterations the Rows and Bodies may be read, not changed.
+// In the colour order the sweep runs on a compact copy of the rows and velocities
+// (HotRow.h), gathered at the first iteration after prepare() and written back within
+// every iteration; the other orders (latency-bound: a row waits for the velocity the row
+// before it wrote, and the copy brings nothing), traced iterations, and a solver never
+// prepared (the direct solver's fallback) sweep the Rows themselves. Between iterations
+// the Rows and Bodies may be read, not changed.
 
 #include <random>
 #include <vector>
@@ -38,8 +39,6 @@ class GaussSeidelSolver : public Solver<D> {
  public:
   const char* name() const override { return "gauss-seidel"; }
   void prepare(SolverContext<D>& context) override;
-  // Gathers the compact copy, and applies the warm start on it.
-  void warmStart(SolverContext<D>& context) override;
   void iterate(SolverContext<D>& context) override;
   // The shuffled order's generator: whether seeded, the seed, the Mersenne twister's words.
   void saveState(std::vector<double>& out) const override;
@@ -57,13 +56,12 @@ class GaussSeidelSolver : public Solver<D> {
   std::vector<BodyVelocity<D>> velocities_;
   std::vector<int> positionOf_;  // scratch: where each row went in hotRows_
   // prepare() ran for the colour order: the substep's rows are known and the sweep uses
-  // the compact copy. (In chain order a row waits for the velocity the row before it
-  // wrote, and the copy brings nothing: the other orders sweep the Rows themselves.)
-  bool prepared_ = false;
+  // the compact copy.
+  bool sweepsCompactCopy_ = false;
   bool hotIsCurrent_ = false;    // hotRows_ and velocities_ hold the rows' and bodies' values
   const Row<D>* hotRowsFrom_ = nullptr;  // the rows and bodies they were gathered from
   const Body<D>* velocitiesFrom_ = nullptr;
-  void gatherHot(SolverContext<D>& context, bool warmStart);
+  void gatherHot(SolverContext<D>& context);
 };
 
 // Gauss-Seidel velocity iterations with no bias, then nonlinear Gauss-Seidel position

@@ -9,11 +9,36 @@
 namespace tether {
 
 template <int D>
+void DirectSolver<D>::prepare(SolverContext<D>& context) {
+  if (!context.settings.projectPositions) {
+    Solver<D>::prepare(context);
+    return;
+  }
+  for (Row<D>& row : context.rows) row.bias = baumgarteBias(row.kind, row.C, 0.0, 0.0, context.h);
+}
+
+template <int D>
 void DirectSolver<D>::warmStart(SolverContext<D>& context) {
   Solver<D>::warmStart(context);
   solved_ = false;
   fallback_ = false;
   projected_ = false;
+  positionError_ = PositionError{};
+}
+
+// Over constraints, of the norm of C over their equalities and violated limits: the
+// largest (when to stop) and the sum of squares (the line search's merit: the Newton
+// direction -M^-1 J^T K^-1 C is a descent direction of |C|^2, since its slope is
+// C^T J (-M^-1 J^T K^-1 C) = -|C|^2).
+template <int D>
+PositionError measurePositionError(const PositionContext<D>& context) {
+  PositionError error;
+  for (const Constraint<D>* constraint : context.constraints) {
+    const double e = constraint->positionError(context.bodies);
+    error.largest = std::max(error.largest, e);
+    error.squares += e * e;
+  }
+  return error;
 }
 
 template <int D>
@@ -68,14 +93,11 @@ void DirectSolver<D>::projectPositions(PositionContext<D>& context) {
   if (projected_) return;
   // Each constraint's error (the norm of its C over equalities and violated limits) is
   // cheaper than its rows: most substeps end here.
-  size_t count = 0;
-  double largest = 0.0;
-  for (const Constraint<D>* constraint : context.constraints) {
-    count += size_t(constraint->rowCount());
-    largest = std::max(largest, constraint->positionError(context.bodies));
-  }
-  projected_ = largest <= tolerance;
+  const PositionError before = positionError_.largest >= 0.0 ? positionError_ : measurePositionError(context);
+  projected_ = before.largest <= tolerance;
   if (projected_) return;
+  size_t count = 0;
+  for (const Constraint<D>* constraint : context.constraints) count += size_t(constraint->rowCount());
   positionRows_.resize(count);
   size_t next = 0;
   for (const Constraint<D>* constraint : context.constraints) {
@@ -99,11 +121,24 @@ void DirectSolver<D>::projectPositions(PositionContext<D>& context) {
     linearShift_[size_t(row.bodyB)] += row.velocityPerImpulseB * delta;
     angularShift_[size_t(row.bodyB)] += row.angularVelocityPerImpulseB * delta;
   }
-  for (size_t b = 0; b < context.bodies.size(); ++b) {
-    Body<D>& body = context.bodies[b];
-    if (body.isStatic()) continue;
-    displaceBody(body, linearShift_[b], angularShift_[b]);
+  // The step, or a fraction of it, only where it makes |C| smaller.
+  posesBefore_.assign(context.bodies.begin(), context.bodies.end());
+  double fraction = 1.0;
+  for (int halvings = 0; halvings <= maxHalvings; ++halvings, fraction *= 0.5) {
+    for (size_t b = 0; b < context.bodies.size(); ++b) {
+      Body<D>& body = context.bodies[b];
+      if (body.isStatic()) continue;
+      displaceBody(body, fraction * linearShift_[b], fraction * angularShift_[b]);
+    }
+    const PositionError after = measurePositionError(context);
+    if (after.squares < before.squares) {
+      positionError_ = after;
+      projected_ = after.largest <= tolerance;
+      return;
+    }
+    std::copy(posesBefore_.begin(), posesBefore_.end(), context.bodies.begin());
   }
+  projected_ = true;  // no step along the Newton direction helps: the poses stay
 }
 
 template class DirectSolver<2>;

@@ -13,7 +13,12 @@
 // Box2D 2.4's position iterations): rows built at the poses as they are, the same
 // exact solve at the position level, K delta = -C, then x += M^-1 J^T delta, until
 // max |C| is at round-off or maxNewtonSteps steps are done. Only the positions move;
-// projectPositions (on by default) turns it off.
+// projectPositions (on by default) turns it off. A Newton step is taken only where it
+// makes |C| (over constraints, squared) smaller: far from C = 0, or where K is nearly
+// singular (a straight chain), the linear model overshoots, so the step is halved until
+// it helps (a backtracking line search, Nocedal and Wright, "Numerical Optimization",
+// ch. 3), and after maxHalvings halvings the poses stay as they were: the projection
+// never makes the error larger than the velocity solve left it.
 
 #include <vector>
 
@@ -23,10 +28,24 @@
 
 namespace tether {
 
+// The Newton projection's measure of the poses, over constraints (each constraint's |C|
+// is the norm of its C over equalities and violated limits).
+struct PositionError {
+  double largest = -1.0;  // max over constraints of |C| (< 0: not measured)
+  double squares = 0.0;   // sum over constraints of |C|^2
+};
+
 template <int D>
 class DirectSolver final : public Solver<D> {
  public:
   const char* name() const override { return "direct"; }
+  // With the Newton projection on, the velocity rows carry no Baumgarte bias: the
+  // projection removes C itself, and only where that makes max |C| smaller. (An exact
+  // answer to the bias target beta C / h where K is nearly singular, the tutorial's
+  // straight bridge of rods all too short, is an enormous velocity: max |C| went from 10
+  // to 5e4 in a few steps.) A slack limit keeps its speculative target C / h. With the
+  // projection off, the settings' stabilisation, as every solver.
+  void prepare(SolverContext<D>& context) override;
   void warmStart(SolverContext<D>& context) override;
   void iterate(SolverContext<D>& context) override;
   // Newton steps per substep, at most: most substeps need one or two (the first finds
@@ -37,6 +56,9 @@ class DirectSolver final : public Solver<D> {
   }
   // One Newton step of all rows at once.
   void projectPositions(PositionContext<D>& context) override;
+  // Halvings of a Newton step that makes |C| larger, before the step is given up: near a
+  // singular K the step is as long as 1 / (smallest pivot), up to 1e8 times too long.
+  static constexpr int maxHalvings = 30;
   // The fallback's shuffled order, when it has one.
   void saveState(std::vector<double>& out) const override { fallbackSolver_.saveState(out); }
   void restoreState(std::span<const double> in) override { fallbackSolver_.restoreState(in); }
@@ -46,6 +68,8 @@ class DirectSolver final : public Solver<D> {
   std::vector<double> lambda_, jvBefore_, deltas_;
   // The Newton steps': rows at the current poses, their deltas, each body's displacement.
   bool projected_ = false;  // this substep's poses are on C(x) = 0 (or cannot get closer)
+  PositionError positionError_;  // at the poses after the last Newton step
+  std::vector<Body<D>> posesBefore_;  // the bodies before a Newton step, to take it back
   std::vector<Row<D>> positionRows_;
   std::vector<double> positionDelta_;
   std::vector<typename Space<D>::Vec> linearShift_;

@@ -28,6 +28,7 @@ class SoftStepSolver final : public Solver<D> {
   const char* name() const override { return "soft-step"; }
   void prepare(SolverContext<D>& context) override;
   void iterate(SolverContext<D>& context) override;
+  int splitImpulseIterations(const SolverSettings&) const override { return 0; }  // its own stabilisation
   int relaxIterations(const SolverSettings& settings) const override { return settings.iterations; }
   void relax(SolverContext<D>& context) override;
 

@@ -77,6 +77,15 @@ class Solver {
     return settings.stabilisation == Stabilisation::Position ? settings.positionIterations : 0;
   }
   virtual void projectPositions(PositionContext<D>& context) { nonlinearGaussSeidelIteration(context); }
+
+  // Split impulse ("split" stabilisation, SplitImpulse.h): after the velocity
+  // iterations (solved without bias), this many iterations of the same solver over the
+  // position-correcting rows, on pseudo-velocities that move the positions once and
+  // are never warm started. By default as many as the velocity iterations; the solvers
+  // with a stabilisation of their own (soft step, XPBD, the tutorial's) have none.
+  virtual int splitImpulseIterations(const SolverSettings& settings) const {
+    return settings.stabilisation == Stabilisation::Split ? settings.iterations : 0;
+  }
 };
 
 }  // namespace tether

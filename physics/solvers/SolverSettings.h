@@ -12,14 +12,15 @@ namespace tether {
 
 // How position error is fed back: Baumgarte (beta, slop), none, or position (no bias;
 // nonlinear Gauss-Seidel position iterations after the positions move).
-enum class Stabilisation { Baumgarte, None, Position };
+enum class Stabilisation { Baumgarte, None, Position, Split };
 // Gauss-Seidel's row order: as the scene lists the rows, the other way round, a new
 // shuffle every substep, or colour by colour of a graph colouring (RowColouring.h).
 enum class RowOrder { Forward, Reverse, Shuffled, Colour };
 
 // Each choice's name in scene files, on the command line and in Python.
-inline constexpr std::array<std::pair<Stabilisation, const char*>, 3> stabilisationNames{
-    {{Stabilisation::Baumgarte, "baumgarte"}, {Stabilisation::None, "none"}, {Stabilisation::Position, "position"}}};
+inline constexpr std::array<std::pair<Stabilisation, const char*>, 4> stabilisationNames{
+    {{Stabilisation::Baumgarte, "baumgarte"}, {Stabilisation::None, "none"}, {Stabilisation::Position, "position"},
+     {Stabilisation::Split, "split"}}};
 inline constexpr std::array<std::pair<RowOrder, const char*>, 4> rowOrderNames{
     {{RowOrder::Forward, "forward"}, {RowOrder::Reverse, "reverse"}, {RowOrder::Shuffled, "shuffled"}, {RowOrder::Colour, "colour"}}};
 
@@ -72,7 +73,7 @@ struct SolverSettings {
   unsigned seed = 1;              // gauss-seidel, shuffled order
   double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied
   double hertz = 60.0;            // soft-step: stiffness of the soft constraint
-  double dampingRatio = 1.0;      // soft-step: its damping ratio zeta
+  double dampingRatio = 2.0;      // soft-step: its damping ratio zeta (Box2D v3's joint default)
   double compliance = 0.0;        // xpbd: alpha, metres per newton (0: rigid)
 };
 

@@ -10,6 +10,11 @@
 //   lambda         the accumulated impulse after it; lower <= lambda <= upper
 //   clamped        whether the clamp changed the unclamped lambda
 //   jvAfter        J v right after the row's update (0 - b for a row that converged)
+//   residual       |J v + b + gamma lambda| of the row at the end of the iteration, after
+//                  every row of the sweep has moved the velocities (0 for a row the clamp
+//                  holds at a bound it is pushed against): what the iteration left of the
+//                  row's equation, which falls as the solver converges. (Right after its
+//                  own update a Gauss-Seidel row's residual is 0 by construction.)
 //   exactLambda    the exact solution of the same rows at the start of the solve (the
 //                  direct solver's answer), NaN when not computed
 //
@@ -32,6 +37,7 @@ struct RowIterationRecord {
   double upper = 0.0;
   bool clamped = false;
   double jvAfter = 0.0;
+  double residual = std::numeric_limits<double>::quiet_NaN();
   double exactLambda = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -41,7 +47,7 @@ struct TracePoint {
   long step = 0;
   int substep = 0;
   int iteration = 0;
-  const char* phase = "velocity";  // "velocity" iterations of the solve, or "relax"
+  const char* phase = "velocity";  // "velocity" iterations of the solve, "split" or "relax"
 };
 
 class TraceSink {

@@ -37,6 +37,7 @@ class TutorialSolver final : public Solver<D> {
   // The tutorial's loop starts every step from lambda = 0.
   bool warmStarts() const override { return false; }
   void iterate(SolverContext<D>& context) override;
+  int splitImpulseIterations(const SolverSettings&) const override { return 0; }  // its own stabilisation
 };
 
 }  // namespace tether

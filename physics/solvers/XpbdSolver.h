@@ -28,6 +28,7 @@ class XpbdSolver final : public Solver<D> {
   // Each substep starts from lambda = 0 (XPBD has no warm start).
   bool warmStarts() const override { return false; }
   void iterate(SolverContext<D>& context) override;
+  int splitImpulseIterations(const SolverSettings&) const override { return 0; }  // its own stabilisation
 };
 
 }  // namespace tether

@@ -10,6 +10,8 @@
 //   BuildRows            each constraint writes its rows (J, C, K); the solver sets b
 //   WarmStart            rows start from last substep's lambda (or 0), J^T lambda applied
 //   SolveIteration       one solver iteration over all rows; repeated K times
+//   SplitIteration       with split impulse only: one iteration of the solver over the
+//                        position rows, on pseudo-velocities (SplitImpulse.h); K times
 //   IntegratePositions   x += h v, rotation turned by h w (semi-implicit Euler)
 //   RelaxIteration       velocity iterations without bias (soft step); R times, often 0
 //   ProjectPositions     one nonlinear Gauss-Seidel position iteration (position
@@ -27,6 +29,7 @@ enum class StepPhase {
   BuildRows,
   WarmStart,
   SolveIteration,
+  SplitIteration,
   IntegratePositions,
   RelaxIteration,
   ProjectPositions,
@@ -40,6 +43,7 @@ inline const char* stepPhaseName(StepPhase phase) {
     case StepPhase::BuildRows: return "build_rows";
     case StepPhase::WarmStart: return "warm_start";
     case StepPhase::SolveIteration: return "solve";
+    case StepPhase::SplitIteration: return "split_impulse";
     case StepPhase::IntegratePositions: return "integrate_positions";
     case StepPhase::RelaxIteration: return "relax";
     case StepPhase::ProjectPositions: return "project_positions";

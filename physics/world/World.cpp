@@ -168,7 +168,8 @@ void World<D>::advanceIteration() {
   for (;;) {
     const StepPhase ran = phase_;
     advancePhase();
-    if (ran == StepPhase::SolveIteration || ran == StepPhase::RelaxIteration || ran == StepPhase::ProjectPositions ||
+    if (ran == StepPhase::SolveIteration || ran == StepPhase::SplitIteration || ran == StepPhase::RelaxIteration ||
+        ran == StepPhase::ProjectPositions ||
         ran == StepPhase::StoreImpulses) {
       return;
     }
@@ -204,9 +205,8 @@ void World<D>::advancePhase() {
     case StepPhase::WarmStart: {
       auto context = solverContext(substepLength());
       solver_->warmStart(context);
-      iterationsDone_ = 0;
-      phase_ = settings_.solver.iterations > 0 ? StepPhase::SolveIteration
-                                               : StepPhase::IntegratePositions;
+      iterationsDone_ = splitDone_ = 0;
+      phase_ = settings_.solver.iterations > 0 ? StepPhase::SolveIteration : phaseAfterSolve(0);
       break;
     }
     case StepPhase::SolveIteration: {
@@ -214,26 +214,52 @@ void World<D>::advancePhase() {
       if (traceSink_) {
         // exact_lambda: the direct answer for these rows from where the solve starts.
         if (iterationsDone_ == 0 && !exactSolve_.solve(rows_, bodies_, exactLambda_)) exactLambda_.clear();
-        context.trace = traceSink_;
+        context.trace = &iterationTrace_;
         context.where = TracePoint{stepCount_ + 1, substep_, iterationsDone_ + 1, "velocity"};
         context.exactLambda = exactLambda_;
       }
       solver_->iterate(context);
-      if (++iterationsDone_ >= settings_.solver.iterations) phase_ = StepPhase::IntegratePositions;
+      if (traceSink_) iterationTrace_.forward<D>(context.rows, bodies_, *traceSink_);
+      if (++iterationsDone_ >= settings_.solver.iterations) phase_ = phaseAfterSolve(0);
+      break;
+    }
+    case StepPhase::SplitIteration: {
+      if (splitDone_ == 0) splitImpulse_.begin(rows_, bodies_, settings_.solver, substepLength());
+      SolverContext<D> context{splitImpulse_.rows(), bodies_, settings_.solver, substepLength()};
+      if (traceSink_) {
+        context.trace = &iterationTrace_;
+        context.where = TracePoint{stepCount_ + 1, substep_, splitDone_ + 1, "split"};
+      }
+      solver_->iterate(context);
+      if (traceSink_) iterationTrace_.forward<D>(context.rows, bodies_, *traceSink_);
+      phase_ = phaseAfterSolve(++splitDone_);
       break;
     }
     case StepPhase::IntegratePositions:
-      integratePositions(substepLength());
+      if (splitImpulse_.active()) {  // x += h (v + v_p), then v_p is dropped
+        splitImpulse_.addVelocities(bodies_);
+        integratePositions(substepLength());
+        splitImpulse_.end(bodies_);
+      } else {
+        integratePositions(substepLength());
+      }
       relaxDone_ = projectionsDone_ = 0;
       phase_ = phaseAfterPositions(0, 0);
       break;
     case StepPhase::RelaxIteration: {
+      // The relax pass solves J v = 0 where the bodies are now, so its rows are built
+      // again at the poses the positions moved to (J, C, K; each row keeps its lambda),
+      // as Box2D v3 relaxes with the current anchors. With the Jacobian of the substep's
+      // start, the relax pass pushed each joint along its old direction: on a loaded
+      // bridge that fed the swing until the bridge tore (HARD_CASES 5).
+      if (relaxDone_ == 0) buildRows(substepLength(), RowLambda::Kept);
       auto context = solverContext(substepLength());
       if (traceSink_) {
-        context.trace = traceSink_;
+        context.trace = &iterationTrace_;
         context.where = TracePoint{stepCount_ + 1, substep_, relaxDone_ + 1, "relax"};
       }
       solver_->relax(context);
+      if (traceSink_) iterationTrace_.forward<D>(context.rows, bodies_, *traceSink_);
       phase_ = phaseAfterPositions(++relaxDone_, 0);
       break;
     }
@@ -252,6 +278,14 @@ void World<D>::advancePhase() {
       }
       break;
   }
+}
+
+// After the velocity iterations: split impulse's iterations (when the stabilisation is
+// split), then the positions move.
+template <int D>
+StepPhase World<D>::phaseAfterSolve(int splitDone) const {
+  return splitDone < solver_->splitImpulseIterations(settings_.solver) ? StepPhase::SplitIteration
+                                                                       : StepPhase::IntegratePositions;
 }
 
 // After the positions move: the solver's relax iterations, then its position
@@ -323,15 +357,23 @@ void World<D>::updateContacts() {
 }
 
 template <int D>
-void World<D>::buildRows(double h) {
+void World<D>::buildRows(double h, RowLambda lambda) {
   if (!rowsLaidOut_) layOutRows();
+  const bool keep = lambda == RowLambda::Kept;
+  if (keep) {
+    keptLambda_.resize(rows_.size());
+    for (size_t r = 0; r < rows_.size(); ++r) keptLambda_[r] = rows_[r].lambda;
+  }
   const bool warm = settings_.solver.warmStart && solver_->warmStarts();
   auto build = [&](const Constraint<D>& constraint, Row<D>* rows) {
     constraint.buildRows(bodies_, rows);
-    loadWarmStart(constraint, rows, warm);
+    if (!keep) loadWarmStart(constraint, rows, warm);
   };
   for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
   for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
+  if (keep) {
+    for (size_t r = 0; r < rows_.size(); ++r) rows_[r].lambda = keptLambda_[r];
+  }
   auto context = solverContext(h);
   solver_->prepare(context);
   applyRowTargets<D>(rows_, h);

@@ -22,7 +22,9 @@
 #include "physics/constraints/Constraint.h"
 #include "physics/world/Controller.h"
 #include "physics/solvers/ExactRowSolve.h"
+#include "physics/solvers/IterationTrace.h"
 #include "physics/solvers/Solver.h"
+#include "physics/solvers/SplitImpulse.h"
 #include "physics/world/StepPhase.h"
 #include "physics/world/WorldState.h"
 
@@ -136,12 +138,16 @@ class World {
   void layOutRows();
   void rebuildJoinedPairs();
   void integrateVelocities(double h);
-  void buildRows(double h);
+  // Where the rows' lambda starts: from the warm start (a substep's first build), or
+  // where it is (rows built again inside a substep, at poses that have moved).
+  enum class RowLambda { FromWarmStart, Kept };
+  void buildRows(double h, RowLambda lambda = RowLambda::FromWarmStart);
   void integratePositions(double h);
   void storeImpulses();
   void updateContacts();
   void projectPositions();
   StepPhase phaseAfterPositions(int relaxDone, int projectionsDone) const;
+  StepPhase phaseAfterSolve(int splitDone) const;
   SolverContext<D> solverContext(double h);
 
   WorldSettings<D> settings_;
@@ -156,17 +162,21 @@ class World {
   std::vector<int> rowOffsets_;  // kept in step with constraints_ as they come and go
   int jointRows_ = 0;  // rows of constraints_; the contacts' rows come after
   TraceSink* traceSink_ = nullptr;
+  IterationTrace iterationTrace_;  // an iteration's records, passed on with their residuals
   // With a trace sink: the exact solution of each substep's rows, for exact_lambda.
   ExactRowSolve<D> exactSolve_;
   std::vector<double> exactLambda_;
   std::vector<Row<D>> rows_;
   std::vector<const Constraint<D>*> rowOwners_;  // the constraints with rows, in row order
+  std::vector<double> keptLambda_;
+  SplitImpulse<D> splitImpulse_;  // the position rows and the velocities set aside  // buildRows(RowLambda::Kept)'s copy of every row's lambda
   bool rowsLaidOut_ = true;
 
   StepPhase phase_ = StepPhase::IntegrateVelocities;
   int substep_ = 0;
   bool stepBegun_ = false;  // the step's pending settings, controllers and contacts are done
   int iterationsDone_ = 0;
+  int splitDone_ = 0;
   int relaxDone_ = 0;
   int projectionsDone_ = 0;
   long stepCount_ = 0;

@@ -7,13 +7,14 @@ namespace tether::sandbox {
 namespace {
 
 // Which part of the step a phase belongs to: the velocity solve (warm start and the
-// iterations), the rest of the solver (relax and position iterations), or neither.
+// iterations), the rest of the solver (split impulse, relax and position iterations), or neither.
 enum class Part { Other, Velocity, Positions };
 
 Part partOf(StepPhase phase) {
   switch (phase) {
     case StepPhase::WarmStart:
     case StepPhase::SolveIteration: return Part::Velocity;
+    case StepPhase::SplitIteration:
     case StepPhase::RelaxIteration:
     case StepPhase::ProjectPositions: return Part::Positions;
     default: return Part::Other;

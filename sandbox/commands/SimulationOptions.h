@@ -20,7 +20,7 @@ struct SimulationOptions {
   std::optional<int> substeps;
   std::optional<double> beta;
   std::optional<bool> warmStart;
-  std::optional<std::string> stabilisation;  // baumgarte, none or position
+  std::optional<std::string> stabilisation;  // baumgarte, none, position or split
   std::optional<int> positionIterations;
   std::optional<bool> accumulate;
   std::optional<bool> projectPositions;  // direct solver

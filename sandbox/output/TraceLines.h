@@ -2,9 +2,10 @@
 // The solver trace as lines: one line per row per solver iteration, with the columns
 //   step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,
 //   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda
-// where row counts from 0 within its constraint and residual = |jv_after + bias|, the
-// amount by which the row's velocity equation J v + b = 0 is still unmet (for a clamped
-// row it is not meant to be met), and exact_lambda is the direct solution of the same
+// where row counts from 0 within its constraint and residual = |J v + b + gamma lambda|
+// of the row at the end of the iteration, after the whole sweep: the amount by which the
+// row's velocity equation is still unmet (0 for a row the clamp holds at a bound it is
+// pushed against), which falls as the solver converges, and exact_lambda is the direct solution of the same
 // rows at the start of the solve (what the iterations are heading for).
 //
 // The columns have one home, forEachTraceField: the CSV file (TraceWriter) and the
@@ -62,7 +63,7 @@ void forEachTraceField(const TraceLine& line, Field&& field) {
   field("clamped", r.clamped);
   field("jv_after", r.jvAfter);
   field("phase", std::string_view(line.where.phase));
-  field("residual", std::abs(r.jvAfter + r.bias));
+  field("residual", r.residual);
   field("exact_lambda", r.exactLambda);
 }
 

@@ -53,13 +53,9 @@ std::vector<float> SolverLab::residualByIteration() const {
   std::vector<float> residual(size_t(iterationsRecorded()), 0.0f);
   for (size_t i = 0; i < records_.size(); ++i) {
     const RowIterationRecord& r = records_[i];
+    // The row's residual at the end of the iteration (TraceSink.h), as the trace's.
     float& value = residual[size_t(iterationOfRecord_[i] - 1)];
-    // A row the clamp holds at a bound (a slack rope, a contact not touching) has no
-    // work left when the solver would push it further past the bound (Row.h's rowResidual).
-    const double before = r.jvBefore + r.bias;
-    const double lambdaBefore = r.lambda - r.deltaLambda;
-    const bool heldAtBound = (lambdaBefore >= r.upper && before < 0.0) || (lambdaBefore <= r.lower && before > 0.0);
-    if (!heldAtBound) value = std::max(value, float(std::abs(before)));
+    value = std::max(value, float(r.residual));
   }
   return residual;
 }

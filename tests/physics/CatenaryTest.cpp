@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "physics/constraints/DistanceConstraint.h"
@@ -64,16 +65,19 @@ TEST(Catenary, ExactSolutionIsConsistent) {
 // for the given time and compares its rest shape with the exact discrete catenary.
 // solver: the scene's own when empty; tolerance: of the rest shape, in rod lengths.
 // startAtRest: place the links on the exact catenary at rest first (then the run checks
-// that the solver keeps the exact equilibrium rather than finds it).
+// that the solver keeps the exact equilibrium rather than finds it). sceneId: a built-in
+// scene, or a scene file's path (ending .json); stabilisation: the scene's when unset.
 template <int D>
 void checkBridgeSettlesIntoCatenary(const std::string& sceneId, double seconds, const std::string& solver = "",
-                                    double tolerance = 1e-7, int substeps = 0, bool startAtRest = false) {
-  Scene scene = testing::loadBuiltinScene(sceneId);
+                                    double tolerance = 1e-7, int substeps = 0, bool startAtRest = false,
+                                    std::optional<Stabilisation> stabilisation = {}) {
+  Scene scene = sceneId.ends_with(".json") ? testing::loadSceneFile(sceneId) : testing::loadBuiltinScene(sceneId);
   World<D>& world = std::get<World<D>>(scene.world);
   using Vec = typename Space<D>::Vec;
   if (!solver.empty()) {
     auto settings = world.settings();
     settings.solver.type = solver;
+    if (stabilisation) settings.solver.stabilisation = *stabilisation;
     if (substeps > 0) {
       settings.solver.substeps = substeps;
       settings.solver.iterations = 1;
@@ -143,6 +147,21 @@ TEST(Catenary, DirectSolverSettlesIntoExactCatenary) {
 TEST(Catenary, XpbdWithSmallStepsHoldsTheExactCatenary) {
   checkBridgeSettlesIntoCatenary<3>("rope_bridge_si", 3.0, "xpbd", 5e-6, 100, true);
   checkBridgeSettlesIntoCatenary<3>("rope_bridge_si", 3.0, "direct", 1e-9, 0, true);
+}
+
+// A damped hanging chain (tests/data/damped_chain.json: 15 beads of 1 kg on 16 rods of
+// 2.5 m over 30 m, linear damping 0.5/s, 20 iterations, beta 0.2). With Baumgarte,
+// Jacobi (relaxation 0.5) never comes to rest: the bias impulse stored in lambda comes
+// back at every warm start, and twenty under-relaxed iterations take out less of it
+// than returns (Gauss-Seidel at 5 iterations swings the same way; the README's solver
+// table). With split impulse the position correction is never warm started, and Jacobi,
+// Gauss-Seidel and the direct solver all rest on the exact catenary.
+TEST(Catenary, DampedChainRestsOnTheExactCatenaryWithSplitImpulse) {
+  const std::string chain = std::string(TETHER_TEST_DATA_DIR) + "/damped_chain.json";
+  for (const char* solver : {"jacobi", "gauss-seidel", "direct"}) {
+    checkBridgeSettlesIntoCatenary<2>(chain, 200.0, solver, 1e-9, 0, false, Stabilisation::Split);
+  }
+  checkBridgeSettlesIntoCatenary<2>(chain, 200.0, "gauss-seidel", 1e-9);  // converged: Baumgarte rests too
 }
 
 TEST(Catenary, SiRopeBridgeSettlesIntoExactCatenary) {

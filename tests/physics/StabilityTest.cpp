@@ -1,0 +1,173 @@
+// Solvers on the cases where they gave a wrong lesson (issue 13), against references
+// they do not produce: the exact static equilibrium the scenes start in (every joint
+// error 0), the exact discrete catenary, the direct solution, the scene's initial error.
+//   P4 (tests/data/p4_loaded_bridge.json): 20 planks of 1 kg, 100 kg at the middle node,
+//      started in its exact equilibrium (bench scene, HARD_CASES P4)
+//   P3 (tests/data/p3_load_1000.json): 10 links of 1 kg, 1000 kg below, at rest
+//   damped chain (tests/data/damped_chain.json): 15 beads of 1 kg on 16 rods of 2.5 m
+//      over 30 m, linear damping 0.5/s, 20 iterations, beta 0.2
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "physics/constraints/DistanceConstraint.h"
+#include "physics/world/Measures.h"
+#include "tests/support/SceneFiles.h"
+#include "tests/support/TestWorlds.h"
+
+namespace tether {
+namespace {
+
+std::string dataScene(const std::string& name) { return std::string(TETHER_TEST_DATA_DIR) + "/" + name + ".json"; }
+
+struct RunResult {
+  double endError = 0.0;  // max joint error at the end
+  double runError = 0.0;  // max joint error over the run
+  bool finite = true;
+};
+
+// Runs a 2D scene file for `seconds` with the settings changed by `configure`.
+template <class Configure>
+RunResult runScene(const std::string& path, double seconds, Configure configure) {
+  Scene scene = testing::loadSceneFile(path);
+  World<2>& world = std::get<World<2>>(scene.world);
+  auto settings = world.settings();
+  configure(settings.solver);
+  world.setSettings(settings);
+  RunResult result;
+  const long steps = std::lround(seconds / settings.dt);
+  for (long i = 0; i < steps && result.finite; ++i) {
+    world.step();
+    result.finite = world.isFinite();
+    result.runError = std::max(result.runError, constraintErrors(world).max);
+  }
+  result.endError = result.finite ? constraintErrors(world).max : INFINITY;
+  return result;
+}
+
+// Soft step on P4. Before, the relax pass solved J v = 0 with the Jacobian of the
+// substep's start after the positions had moved: at 1 substep the bridge tore (8.7 m at
+// 1 iteration, 36 m at 8, worse with every iteration). Relaxed at the current poses, the
+// error at 10 s falls as iterations grow, towards the soft rows' own stretch (a soft row
+// of the quarter-rate 15 Hz holds its load at C = K F / omega^2: tens of centimetres on
+// plank-to-plank pins of K ~ 8 / kg carrying ~1 kN), and at 4 substeps (60 Hz rows) the
+// bridge holds within 5 cm.
+TEST(Stability, SoftStepHoldsTheLoadedBridgeAndMoreIterationsNeverHurt) {
+  double previous = INFINITY;
+  for (int iterations : {1, 2, 4, 8, 16, 32}) {
+    const RunResult r = runScene(dataScene("p4_loaded_bridge"), 10.0, [&](SolverSettings& s) {
+      s.type = "soft-step";
+      s.iterations = iterations;
+      s.substeps = 1;
+    });
+    ASSERT_TRUE(r.finite) << iterations;
+    EXPECT_LT(r.endError, 1.0) << iterations << " iterations";
+    EXPECT_LE(r.endError, previous * 1.001) << iterations << " iterations: more iterations made it worse";
+    previous = r.endError;
+  }
+  for (int iterations : {1, 4}) {
+    const RunResult r = runScene(dataScene("p4_loaded_bridge"), 10.0, [&](SolverSettings& s) {
+      s.type = "soft-step";
+      s.iterations = iterations;
+      s.substeps = 4;
+    });
+    EXPECT_LT(r.endError, 0.05) << iterations << " iterations, 4 substeps";
+  }
+}
+
+// The relax rows are the rows at the poses the positions moved to: a rod's C there is
+// its length error measured by hand from the bodies as they are.
+TEST(Stability, SoftStepRelaxesWithTheRowsOfTheCurrentPoses) {
+  auto settings = testing::settingsWith<2>({2.0, -9.81}, 1.0 / 30.0, 3);
+  settings.solver.type = "soft-step";
+  World<2> world = testing::hangingChain<2>(4, 0.5, 1.0, settings);
+  for (int i = 0; i < 5; ++i) world.step();
+  testing::advanceTo(world, StepPhase::RelaxIteration);
+  world.advancePhase();  // the first relax iteration builds the rows again, then sweeps
+  const auto& rod = dynamic_cast<const DistanceConstraint<2>&>(*world.constraints()[1]);
+  const auto bodies = world.bodies();
+  const double length = (bodies[size_t(rod.bodyA())].position - bodies[size_t(rod.bodyB())].position).norm();
+  EXPECT_NEAR(world.rows()[1].C, length - rod.length(), 1e-12);
+  EXPECT_GT(std::abs(world.rows()[1].C), 1e-6);  // the positions have moved off the rod
+}
+
+// Split impulse on P3 (M = 1000): Gauss-Seidel with Baumgarte and warm starting blows up
+// (the bias impulse stored in lambda is applied again at every warm start); with the
+// position correction on pseudo-velocities that are never warm started it stays near
+// the exact equilibrium it starts in, at every iteration count.
+TEST(Stability, SplitImpulseHoldsTheHeavyLoadWhereBaumgarteBlowsUp) {
+  const RunResult baumgarte = runScene(dataScene("p3_load_1000"), 10.0, [](SolverSettings& s) { s.iterations = 8; });
+  EXPECT_GT(baumgarte.endError, 1.0);  // the failure the remedy is shown beside
+  for (int iterations : {8, 64}) {
+    const RunResult split = runScene(dataScene("p3_load_1000"), 10.0, [&](SolverSettings& s) {
+      s.iterations = iterations;
+      s.stabilisation = Stabilisation::Split;
+    });
+    ASSERT_TRUE(split.finite) << iterations;
+    EXPECT_LT(split.runError, iterations == 8 ? 1.0 : 0.1) << iterations << " iterations";
+  }
+}
+
+// Jacobi under Baumgarte on the damped hanging chain does not come to rest (the
+// failure the README explains; CatenaryTest shows it resting with split impulse).
+TEST(Stability, JacobiUnderBaumgarteKeepsTheDampedChainSwinging) {
+  Scene scene = testing::loadSceneFile(dataScene("damped_chain"));
+  World<2>& world = std::get<World<2>>(scene.world);
+  for (int i = 0; i < 6000; ++i) world.step();  // 100 s
+  EXPECT_GT(kineticEnergy(world), 1e-3);  // a resting chain would be at 1e-20 J
+}
+
+// The trace's residual is the row's |J v + b| after the whole sweep: on P3 cold at 64
+// iterations (lambda still far from the exact answer: the 1000:1 load converges slowly)
+// it falls, and says the solve is unfinished. (Measured right after each row's own
+// update, as it was, it read below 1e-15 in every iteration.)
+TEST(Stability, TraceResidualFallsAsTheSolverConverges) {
+  Scene scene = testing::loadSceneFile(dataScene("p3_load_1000"));
+  World<2>& world = std::get<World<2>>(scene.world);
+  auto settings = world.settings();
+  settings.solver.iterations = 64;
+  settings.solver.warmStart = false;
+  world.setSettings(settings);
+  struct Sink final : TraceSink {
+    void record(const TracePoint& where, const RowIterationRecord& row) override {
+      if (size_t(where.iteration) > worst.size()) worst.resize(size_t(where.iteration), 0.0);
+      double& w = worst[size_t(where.iteration - 1)];
+      w = std::max(w, row.residual);
+      if (where.iteration == 64) farFromExact = std::max(farFromExact, std::abs(row.lambda - row.exactLambda));
+    }
+    std::vector<double> worst;
+    double farFromExact = 0.0;
+  } sink;
+  world.setTraceSink(&sink);
+  world.step();
+  ASSERT_EQ(sink.worst.size(), 64u);
+  EXPECT_GT(sink.farFromExact, 0.1);  // unconverged after 64 iterations
+  EXPECT_GT(sink.worst[63], 1e-4);    // and the residual says so
+  EXPECT_LT(sink.worst[63], 0.5 * sink.worst[0]);
+  EXPECT_LT(sink.worst[63], sink.worst[7]);
+}
+
+// The direct solver on the course tutorial's bridge (rods all 10 too short on a straight
+// line, K nearly singular): no step leaves max |C| above the error the scene starts with
+// (but for round-off and the first step's sag under gravity, 6e-10 of it, which no
+// Newton step can take out while the line is straight and K singular).
+TEST(Stability, DirectSolverNeverMakesTheTutorialBridgeWorseThanItStarts) {
+  Scene scene = testing::loadBuiltinScene("seed_rope_bridge");
+  World<3>& world = std::get<World<3>>(scene.world);
+  auto settings = world.settings();
+  settings.solver.type = "direct";
+  world.setSettings(settings);
+  const double initial = constraintErrors(world).max;
+  ASSERT_GT(initial, 1.0);
+  for (int i = 0; i < 1200; ++i) {
+    world.step();
+    ASSERT_LE(constraintErrors(world).max, initial * (1 + 1e-8)) << "step " << i + 1;
+  }
+  EXPECT_LT(constraintErrors(world).max, 1e-9);
+}
+
+}  // namespace
+}  // namespace tether

@@ -8,8 +8,10 @@
 //                 J = [-n, -(rA x n), n, (rB x n)],  lambda >= 0: a contact only pushes
 //   friction rows one per tangent t (D - 1 of them), C = 0,
 //                 J = [-t, -(rA x t), t, (rB x t)],  |lambda_t| <= mu lambda_n (Coulomb)
-//   restitution   a normal closing faster than 0.25 m/s bounces back at e times its speed
-//                 (RowTargets.h), Newton's law of restitution
+//   restitution   a normal closing faster than 0.25 m/s bounces back at e times its speed,
+//                 Newton's law of restitution: by the collision pass before the solve
+//                 (CollisionPass.h), or, where the pass left it closing, the row's target
+//                 (RowTargets.h)
 //
 // pA and pB are the points found on each surface, carried with their bodies, so C is
 // the separation as the bodies move through the substeps.
@@ -64,9 +66,7 @@ class ContactConstraint final : public Constraint<D> {
     normalRow.lower = 0.0;
     normalRow.C = ((b.position + armB) - (a.position + armA)).dot(normal_);
     setPointJacobian(normalRow, bodies, armA, armB, normal_);
-    const double closing = jacobianTimesVelocity<D>(normalRow, bodies);
-    normalRow.targetSpeed = closing;  // for a contact: J v as the substep starts
-    if (restitution_ > 0.0 && closing < -bounceThreshold) normalRow.bounce = -restitution_ * closing;
+    setBounceTarget(normalRow, bodies);
     const auto tangents = tangentsOf(normal_);
     for (int k = 1; k < D; ++k) {
       Row<D>& row = rows[k];
@@ -77,6 +77,20 @@ class ContactConstraint final : public Constraint<D> {
       row.lower = row.upper = 0.0;  // opened by limitFriction as the normal impulse grows
       setPointJacobian(row, bodies, armA, armB, tangents[size_t(k - 1)]);
     }
+  }
+
+  // The normal row's targets from the bodies' velocities as they are now (at the start of
+  // the substep, or after the collision pass, CollisionPass.h): J v, and the bounce.
+  void setBounceTarget(Row<D>& normalRow, std::span<const Body<D>> bodies) const {
+    const double closing = jacobianTimesVelocity<D>(normalRow, bodies);
+    normalRow.targetSpeed = closing;  // for a contact: J v as the substep starts
+    normalRow.bounce = bounceSpeed(closing);
+  }
+
+  // Newton's law of restitution: closing at J v = v_n < -threshold, the bodies part at
+  // e |v_n|. 0 for a contact that does not bounce (e = 0, or closing slower).
+  double bounceSpeed(double closing) const {
+    return restitution_ > 0.0 && closing < -bounceThreshold ? -restitution_ * closing : 0.0;
   }
 
   // Only overlap is an error.

@@ -17,6 +17,8 @@
 //             dC/dt = J v - rate, so b -= rate under every stabilisation
 //   Bounce    a contact closing at speed v_n > threshold: J v -> e |v_n| (Newton's
 //             restitution law), b = min(b, -bounce) so a deep contact still pushes out
+//             (only contacts the collision pass, CollisionPass.h, left closing: those it
+//             handled already part)
 
 #include <algorithm>
 #include <numbers>
@@ -43,6 +45,10 @@ SpringCoefficients springOf(const Row<D>& row) {
   return {};
 }
 
+// A contact at separation C closing at J v (< 0) touches within the substep h: it bounces
+// in this substep, not before it touches.
+inline bool closesWithin(double C, double jv, double h) { return C + jv * h <= 0.0; }
+
 template <int D>
 void applyRowTargets(std::span<Row<D>> rows, double h) {
   for (Row<D>& row : rows) {
@@ -61,7 +67,7 @@ void applyRowTargets(std::span<Row<D>> rows, double h) {
       row.bias = k * row.C / (c + h * k);
       row.effectiveMass = 1.0 / (K + row.softness);
       row.keepsBias = true;
-    } else if (row.bounce > 0.0 && row.C + row.targetSpeed * h <= 0.0) {  // closes this substep
+    } else if (row.bounce > 0.0 && closesWithin(row.C, row.targetSpeed, h)) {
       row.bias = std::min(row.bias, -row.bounce);
       row.keepsBias = true;
     }

@@ -7,7 +7,8 @@
 // Then per substep h = dt / S:
 //
 //   IntegrateVelocities  v += h (g + F/m), damping, gyroscopic term (3D)
-//   BuildRows            each constraint writes its rows (J, C, K); the solver sets b
+//   BuildRows            each constraint writes its rows (J, C, K); bouncing contacts
+//                        collide one at a time (CollisionPass.h); the solver sets b
 //   WarmStart            rows start from last substep's lambda (or 0), J^T lambda applied
 //   SolveIteration       one solver iteration over all rows; repeated K times
 //   IntegratePositions   x += h v, rotation turned by h w (semi-implicit Euler)

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "physics/body/Gyroscopic.h"
+#include "physics/collision/CollisionPass.h"
 #include "physics/solvers/RowTargets.h"
 #include "physics/solvers/SolverFactory.h"
 #include "physics/solvers/WarmStart.h"
@@ -332,6 +333,12 @@ void World<D>::buildRows(double h) {
   };
   for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
   for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
+  // Bouncing contacts collide one at a time before the solve (CollisionPass.h); their
+  // rows' targets then follow the velocities after the collisions.
+  const std::span<const Row<D>> contactRows(rows_.data() + jointRows_, contacts().size() * size_t(D));
+  if (resolveCollisions<D>(contacts(), contactRows, bodies_, h) > 0) {
+    for (size_t k = 0; k < contacts().size(); ++k) contacts()[k]->setBounceTarget(rows_[size_t(jointRows_) + k * D], bodies_);
+  }
   auto context = solverContext(h);
   solver_->prepare(context);
   applyRowTargets<D>(rows_, h);

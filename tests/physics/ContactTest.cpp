@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "physics/world/Measures.h"
 #include "tests/support/SceneFiles.h"
@@ -111,11 +113,13 @@ TEST(Contact, ElasticHeadOnCollisionExchangesVelocities) {
 }
 
 // Newton's cradle: the first ball, let go from 30 degrees, hits the row; the last ball
-// leaves with at least 90 % of the speed the first had when it struck. Measured for
-// every solver at the scene's 8 substeps, and at fewer substeps, where it fails: each
-// collision must be between two balls, so a ball must move less than the 5 mm gap in
-// a substep (1.58 m/s x 2 ms = 3.3 mm at 8 substeps; at 4, 6.6 mm, and two contacts
-// share one substep: sequential impulses then spread the momentum over the row).
+// leaves with at least 90 % of the speed the first had when it struck (equal balls,
+// e = 1: each collision between two exchanges their velocities). Measured for every
+// solver at the scene's 8 substeps, and at fewer substeps: a ball moving more than the
+// 5 mm gap in a substep (1.58 m/s x 2 ms = 3.3 mm at 8 substeps; at 4, 6.6 mm) closes
+// two contacts in one substep; solved together they spread the momentum over the row
+// (last/first 0.72 at 4 substeps, 0.68 at 2, before the collision pass), resolved one
+// at a time by the collision pass (CollisionPass.h) they stay collisions between two.
 double cradleSpeedRatio(const std::string& solver, int substeps) {
   Scene scene = testing::loadBuiltinScene("newtons_cradle");
   auto& world = std::get<World<3>>(scene.world);
@@ -144,12 +148,88 @@ TEST(Contact, NewtonsCradlePassesMomentumDownTheRow) {
   }
 }
 
-TEST(Contact, NewtonsCradleNeedsASubstepShorterThanTheGap) {
-  for (int substeps : {2, 4, 8, 16}) {
+TEST(Contact, NewtonsCradleNeedsNoSubstepShorterThanTheGap) {
+  for (int substeps : {1, 2, 4, 8, 16}) {
     const double ratio = cradleSpeedRatio("gauss-seidel", substeps);
     std::printf("cradle, gauss-seidel, %2d substeps: last/first %.3f\n", substeps, ratio);
-    if (substeps <= 4) EXPECT_LT(ratio, 0.8);
-    else EXPECT_GE(ratio, 0.95);
+    EXPECT_GE(ratio, 0.95) << substeps << " substeps";
+  }
+}
+
+// Newton's cradle as one is built: five equal balls exactly touching, restitution 1, on
+// V strings (1 m long, anchors 0.3 m either side: the balls hang L = sqrt(1 - 0.3^2) m
+// below the bar), the first let go from 30 degrees, dt 1/240, one substep. A contact
+// solve of all four contacts at once parts the first pair and keeps the others shut: the
+// first ball bounces back at -3/5 v, the other four leave at 2/5 v (the last rises to
+// 16 % of the release height). In the cradle the impulse passes from ball to ball, each
+// collision between two equal balls exchanging their velocities (momentum and energy
+// kept): the last ball leaves at the first's speed and rises to the release height
+// L (1 - cos 30 deg), the middle balls stay where they hang; then the last swings back,
+// and the impulse passes the other way, up to the first.
+struct TouchingCradle {
+  double lastRise = 0.0;    // the last ball's highest point above where it hangs, first swing
+  double firstRise = 0.0;   // the first ball's, after the last has swung back
+  double middleSwing = 0.0; // the farthest the middle balls move from where they hang
+  double speedRatio = 0.0;  // the last ball's speed as it leaves over the first's as it strikes
+};
+
+TouchingCradle runTouchingCradle(const std::string& solver) {
+  Scene scene = testing::loadBuiltinScene("newtons_cradle_touching");
+  auto& world = std::get<World<3>>(scene.world);
+  if (!solver.empty()) {
+    auto settings = world.settings();
+    settings.solver.type = solver;
+    world.setSettings(settings);
+  }
+  const double hangs = world.bodies()[size_t(world.findBody("ball2"))].position.y();
+  std::vector<V3> rest;
+  for (const char* name : {"ball1", "ball2", "ball3", "ball4", "ball5"}) {
+    rest.push_back(world.bodies()[size_t(world.findBody(name))].position);
+  }
+  const int first = world.findBody("ball1"), last = world.findBody("ball5");
+  TouchingCradle result;
+  double strike = 0.0;
+  const int steps = int(std::lround(2.3 / world.settings().dt));  // a period is 1.96 s
+  for (int step = 0; step < steps; ++step) {
+    const double before = world.bodies()[size_t(first)].linearVelocity.norm();
+    world.step();
+    const double t = world.time();
+    const Body<3>& a = world.bodies()[size_t(first)];
+    const Body<3>& z = world.bodies()[size_t(last)];
+    if (strike == 0.0 && a.linearVelocity.norm() < 0.5 * before) strike = before;
+    if (t < 1.3) {  // the last ball's swing out: it is back at about 1.47 s
+      result.lastRise = std::max(result.lastRise, z.position.y() - hangs);
+      result.speedRatio = std::max(result.speedRatio, z.linearVelocity.norm());
+    } else {
+      result.firstRise = std::max(result.firstRise, a.position.y() - hangs);
+    }
+    for (int i = 1; i <= 3; ++i) {
+      const V3& p = world.bodies()[size_t(world.findBody("ball" + std::to_string(i + 1)))].position;
+      result.middleSwing = std::max(result.middleSwing, (p - rest[size_t(i)]).norm());
+    }
+  }
+  EXPECT_GT(strike, 1.5);  // sqrt(2 g L (1 - cos 30 deg)) = 1.58 m/s
+  result.speedRatio /= strike;
+  return result;
+}
+
+TEST(Contact, TouchingCradlePassesTheImpulseFromBallToBall) {
+  const double L = std::sqrt(1.0 - 0.3 * 0.3);
+  const double release = L * (1.0 - std::cos(30.0 * 3.14159265358979323846 / 180.0));  // 0.128 m
+  // "": the scene as shipped (Gauss-Seidel, 10 iterations); before the collision pass,
+  // under every solver: the last ball 16 %, the middle ones 20 cm.
+  for (const std::string solver : {"", "gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct"}) {
+    SCOPED_TRACE(solver);
+    const TouchingCradle run = runTouchingCradle(solver);
+    std::printf("touching cradle, %-20s last rises %.1f %%, first %.1f %% of the release height, middle balls %.1f mm, "
+                "last/first speed %.3f\n",
+                solver.c_str(), 100.0 * run.lastRise / release, 100.0 * run.firstRise / release, 1000.0 * run.middleSwing,
+                run.speedRatio);
+    EXPECT_GT(run.lastRise, 0.81 * release);
+    EXPECT_LT(run.lastRise, 1.01 * release);  // no energy from nowhere
+    EXPECT_GT(run.firstRise, 0.81 * release);
+    EXPECT_LT(run.middleSwing, 0.02);
+    EXPECT_GT(run.speedRatio, 0.98);
   }
 }
 

@@ -112,7 +112,8 @@ std::string hex(std::uint64_t value) {
   return text.str();
 }
 
-// Runs whose math changed on purpose since the file was recorded, and why.
+// Runs whose math changed on purpose since the file was recorded, and why: by run
+// ("scene solver variant"), by solver and variant, or by scene.
 const std::map<std::string, std::string>& changedOnPurpose() {
   static const std::map<std::string, std::string> changed = {
       // Issue 12: K factored along the tree (another elimination order, other round-off)
@@ -124,6 +125,10 @@ const std::map<std::string, std::string>& changedOnPurpose() {
       // depends on how the compiler ordered the operands of an addition (inlining
       // RowUpdate.h's shared update moved them), not on the arithmetic.
       {"newtons_cradle gauss-seidel increments", "diverges (NaN): the NaN's bits are not the math's"},
+      // Issue 13: bouncing contacts collide one at a time before the solve
+      // (CollisionPass.h) instead of bouncing by their rows' targets within it. Every run
+      // of the one scene with restitution (its lines recorded again).
+      {"newtons_cradle", "the collision pass before the contact solve"},
   };
   return changed;
 }
@@ -148,7 +153,10 @@ TEST(FinalStates, EveryRunIsBitIdenticalToTheRecordedOne) {
   for (const RunSpec& run : allRuns()) {
     const auto found = recorded.find(run.key());
     if (found == recorded.end()) continue;  // a scene or solver newer than the file
-    if (changedOnPurpose().count(run.key()) || changedOnPurpose().count(run.solver + " " + run.variant)) continue;
+    if (changedOnPurpose().count(run.key()) || changedOnPurpose().count(run.solver + " " + run.variant) ||
+        changedOnPurpose().count(run.scene)) {
+      continue;
+    }
     EXPECT_EQ(hex(runDigest(run)), found->second) << run.key();
     ++compared;
   }

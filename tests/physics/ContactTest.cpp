@@ -112,6 +112,76 @@ TEST(Contact, ElasticHeadOnCollisionExchangesVelocities) {
   EXPECT_NEAR(world.bodies()[size_t(b)].linearVelocity.x(), 3.0, 1e-9);
 }
 
+// Five equal balls touching in a row, no gravity, no strings, restitution 1; the end one
+// struck at 2 m/s (from the left, then from the right, the other order of the
+// contacts): each collision between two equal balls exchanges their velocities, so the
+// ball at the far end leaves at 2 m/s and the others stop, momentum m v and energy
+// m v^2 / 2 kept (to round-off), under every solver. (Solved all at once the struck ball
+// would bounce back at -3/5 v and the four leave at 2/5 v.)
+TEST(Contact, TouchingRowPassesTheImpulseToTheFarBall) {
+  for (const std::string solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct"}) {
+    for (const double direction : {1.0, -1.0}) {
+      SCOPED_TRACE(solver + (direction > 0 ? " from the left" : " from the right"));
+      auto settings = contactSettings<2>(solver, 10, 1);
+      settings.gravity = V2::Zero();
+      World<2> world(settings);
+      std::vector<int> balls;
+      for (int i = 0; i < 5; ++i) balls.push_back(testing::addBody<2>(world, "ball" + std::to_string(i), Shape<2>::sphere(0.1), V2(0.2 * i, 0), 1.0));
+      for (int i : balls) world.bodies()[size_t(i)].restitution = 1.0;
+      const int struck = direction > 0 ? balls.front() : balls.back(), far = direction > 0 ? balls.back() : balls.front();
+      world.bodies()[size_t(struck)].linearVelocity = V2(2.0 * direction, 0);
+      for (int step = 0; step < 3; ++step) world.step();
+      double momentum = 0.0, energy = 0.0;
+      for (int i : balls) {
+        const V2 v = world.bodies()[size_t(i)].linearVelocity;
+        momentum += v.x();
+        energy += 0.5 * v.squaredNorm();
+        if (i != far) {
+          EXPECT_NEAR(v.norm(), 0.0, 1e-9) << "ball " << i;
+        }
+      }
+      EXPECT_NEAR(world.bodies()[size_t(far)].linearVelocity.x(), 2.0 * direction, 1e-9);
+      EXPECT_NEAR(momentum, 2.0 * direction, 1e-12);
+      EXPECT_NEAR(energy, 2.0, 1e-12);
+    }
+  }
+}
+
+// A ball dropped from 1 m onto the ground, restitution 0.8 (the ground's 0): Newton's law
+// of restitution, under every solver. In the substep it would touch the ground in it
+// leaves at e times the speed it closes at (the speed it had plus that substep's g h),
+// from where the substep starts (up to v h = 18 mm above the ground), and rises to e^2 of
+// the height it fell (to the integrator's O(v h)).
+TEST(Contact, DroppedBallBouncesAtETimesItsSpeed) {
+  for (const std::string solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct"}) {
+    SCOPED_TRACE(solver);
+    World<3> world(contactSettings<3>(solver, 10, 4));
+    addPlane(world);
+    const int ball = testing::addBody<3>(world, "ball", Shape<3>::sphere(0.1), V3(0, 1.1, 0), 1.0);
+    world.bodies()[size_t(ball)].restitution = 0.8;
+    const double h = world.settings().dt / 4.0;
+    double lowest = 1.1, highest = 0.0, closing = 0.0, leaving = 0.0;
+    for (int substep = 0; substep < 120 * 4; ++substep) {  // it lands at 0.45 s, is up again at 1.17 s
+      const double before = world.bodies()[size_t(ball)].linearVelocity.y();
+      world.advanceSubstep();
+      const Body<3>& b = world.bodies()[size_t(ball)];
+      if (leaving == 0.0 && b.linearVelocity.y() > 0.0) {
+        closing = -before + 9.81 * h;
+        leaving = b.linearVelocity.y();
+      }
+      if (leaving == 0.0) lowest = b.position.y();
+      else highest = std::max(highest, b.position.y());
+    }
+    ASSERT_GT(leaving, 0.0);
+    std::printf("dropped ball, %-20s closes at %.4f m/s, leaves at %.4f m/s; fell %.4f m, rose %.4f m\n", solver.c_str(),
+                closing, leaving, 1.1 - lowest, highest - lowest);
+    EXPECT_NEAR(closing, std::sqrt(2.0 * 9.81 * 1.0), 0.05);  // 4.43 m/s
+    EXPECT_NEAR(leaving, 0.8 * closing, 1e-9);
+    EXPECT_GT(lowest, 0.1);  // the collision came before it touched the ground
+    EXPECT_NEAR(highest - lowest, 0.8 * 0.8 * (1.1 - lowest), 0.02);
+  }
+}
+
 // Newton's cradle: the first ball, let go from 30 degrees, hits the row; the last ball
 // leaves with at least 90 % of the speed the first had when it struck (equal balls,
 // e = 1: each collision between two exchanges their velocities). Measured for every

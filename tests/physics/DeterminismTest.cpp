@@ -28,7 +28,8 @@ bool bitIdentical(const World<D>& a, const World<D>& b) {
 }
 
 TEST(Determinism, SameRunTwiceIsBitIdentical) {
-  for (const char* id : {"hanging_chain", "seed_rope_bridge", "ninja_rope", "crate_bridge", "newtons_cradle"}) {
+  for (const char* id : {"hanging_chain", "seed_rope_bridge", "ninja_rope", "crate_bridge", "newtons_cradle",
+                         "newtons_cradle_touching"}) {
     Scene first = testing::loadBuiltinScene(id);
     Scene second = testing::loadBuiltinScene(id);
     std::visit(

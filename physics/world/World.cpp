@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "physics/body/Gyroscopic.h"
+#include "physics/collision/CollisionPass.h"
 #include "physics/solvers/RowTargets.h"
 #include "physics/solvers/SolverFactory.h"
 #include "physics/solvers/WarmStart.h"
@@ -373,6 +374,14 @@ void World<D>::buildRows(double h, RowLambda lambda) {
   for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
   if (keep) {
     for (size_t r = 0; r < rows_.size(); ++r) rows_[r].lambda = keptLambda_[r];
+  } else {
+    // Bouncing contacts collide one at a time before the solve (CollisionPass.h); their
+    // rows' targets then follow the velocities after the collisions. (Once a substep:
+    // rows built again inside it, for the relax pass, find their contacts separating.)
+    const std::span<const Row<D>> contactRows(rows_.data() + jointRows_, contacts().size() * size_t(D));
+    if (resolveCollisions<D>(contacts(), contactRows, bodies_, h) > 0) {
+      for (size_t k = 0; k < contacts().size(); ++k) contacts()[k]->setBounceTarget(rows_[size_t(jointRows_) + k * D], bodies_);
+    }
   }
   auto context = solverContext(h);
   solver_->prepare(context);

@@ -248,9 +248,9 @@ void World<D>::advancePhase() {
       phase_ = phaseAfterPositions(0, 0);
       break;
     case StepPhase::RelaxIteration: {
-      // The relax pass solves J v = 0 where the bodies are now, so its rows are built
-      // again at the poses the positions moved to (J, C, K; each row keeps its lambda),
-      // as Box2D v3 relaxes with the current anchors. With the Jacobian of the substep's
+      // The relax pass solves J v = 0 where the bodies are now, so the joints' rows are
+      // built again at the poses the positions moved to (J, C, K; each row keeps its
+      // lambda), as Box2D v3 relaxes with the current anchors. With the Jacobian of the substep's
       // start, the relax pass pushed each joint along its old direction: on a loaded
       // bridge that fed the swing until the bridge tore (HARD_CASES 5).
       if (relaxDone_ == 0) buildRows(substepLength(), RowLambda::Kept);
@@ -371,13 +371,15 @@ void World<D>::buildRows(double h, RowLambda lambda) {
     if (!keep) loadWarmStart(constraint, rows, warm);
   };
   for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
-  for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
   if (keep) {
+    // Contacts keep the rows they have: their speculative gaps and bounces were set for
+    // this substep's motion (a gap measured after it would brake a falling ball early).
     for (size_t r = 0; r < rows_.size(); ++r) rows_[r].lambda = keptLambda_[r];
   } else {
+    for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
     // Bouncing contacts collide one at a time before the solve (CollisionPass.h); their
     // rows' targets then follow the velocities after the collisions. (Once a substep:
-    // rows built again inside it, for the relax pass, find their contacts separating.)
+    // the relax pass builds the joints' rows again, never the contacts'.)
     const std::span<const Row<D>> contactRows(rows_.data() + jointRows_, contacts().size() * size_t(D));
     if (resolveCollisions<D>(contacts(), contactRows, bodies_, h) > 0) {
       for (size_t k = 0; k < contacts().size(); ++k) contacts()[k]->setBounceTarget(rows_[size_t(jointRows_) + k * D], bodies_);

@@ -1,8 +1,11 @@
 // Every built-in scene under every solver (and a few settings that take other paths
 // through the solver code) run for a fixed number of steps; the final state's bits are
-// compared with the ones recorded before the solver code was restructured
-// (tests/data/final_states.txt). A restructuring that does not change the math must give
-// the same bits; a run whose math changed on purpose is listed below with the reason.
+// compared with the recorded ones (tests/data/final_states.txt: recorded before issue 12
+// restructured the solver code, and again after issue 13 changed the math on purpose:
+// soft step relaxing at the current poses, the direct solver's projection without bias,
+// the collision pass of bouncing contacts). A restructuring that does not change the
+// math must give the same bits; a run whose math changed on purpose is listed below with
+// the reason, or the file is recorded again.
 //
 // To record the file again (only when the math changed on purpose, and say so in the
 // commit): TETHER_RECORD_FINAL_STATES=tests/data/final_states.txt build/tests/physics_tests
@@ -116,19 +119,11 @@ std::string hex(std::uint64_t value) {
 // ("scene solver variant"), by solver and variant, or by scene.
 const std::map<std::string, std::string>& changedOnPurpose() {
   static const std::map<std::string, std::string> changed = {
-      // Issue 12: K factored along the tree (another elimination order, other round-off)
-      // and Newton steps projecting the positions after every substep.
-      {"direct default", "tree elimination and position projection"},
-      {"direct substeps-4", "tree elimination and position projection"},
       // Not a change of the math: clamping each increment, the cradle diverges (its state
       // is not finite from step 51 on), and which NaN bits a non-finite state holds
       // depends on how the compiler ordered the operands of an addition (inlining
       // RowUpdate.h's shared update moved them), not on the arithmetic.
       {"newtons_cradle gauss-seidel increments", "diverges (NaN): the NaN's bits are not the math's"},
-      // Issue 13: bouncing contacts collide one at a time before the solve
-      // (CollisionPass.h) instead of bouncing by their rows' targets within it. Every run
-      // of the one scene with restitution (its lines recorded again).
-      {"newtons_cradle", "the collision pass before the contact solve"},
   };
   return changed;
 }

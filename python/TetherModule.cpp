@@ -223,8 +223,8 @@ rod has 1 row, a ball-and-socket D), in the world's row order, with the columns 
     lambda, lower, upper      the accumulated impulse after it and its bounds (N s; N m s)
     clamped                   whether the bounds changed it (bool)
     jv_after                  J v right after the row's update (m/s; rad/s)
-    phase                     'velocity' iterations, or soft step's 'relax' ones
-    residual                  |jv_after + bias| (m/s; rad/s)
+    phase                     'velocity' iterations, split impulse's 'split' ones, or soft step's 'relax' ones
+    residual                  |J v + b + gamma lambda| after the whole sweep (m/s; rad/s)
     exact_lambda              the direct solution of the same rows at the start of the
                               solve (N s; NaN where K is singular)
 

@@ -47,8 +47,10 @@ tether_test_suite(scene_tests
   scene/BuiltinScenesTest.cpp
   scene/FuzzRegressionTest.cpp
   scene/TerrainSceneTest.cpp
+  scene/SolverBoundsTest.cpp
 )
-target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")
+target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions"
+                                               TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
 add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp cli/FaultTest.cpp cli/CommandLineFuzzTest.cpp)

@@ -47,10 +47,8 @@ tether_test_suite(scene_tests
   scene/BuiltinScenesTest.cpp
   scene/FuzzRegressionTest.cpp
   scene/TerrainSceneTest.cpp
-  scene/SolverBoundsTest.cpp
 )
-target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions"
-                                               TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(scene_tests PRIVATE TETHER_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")
 
 # The program as a user runs it: exit status, one-line messages, no half-written output.
 add_executable(cli_tests cli/CliTest.cpp cli/BenchTest.cpp cli/FaultTest.cpp cli/CommandLineFuzzTest.cpp)
@@ -63,8 +61,9 @@ add_dependencies(cli_tests sandbox)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 # The sandbox's parts without a window: what its writers make of a world (trace, state).
-add_executable(sandbox_tests sandbox/GrabOutputTest.cpp)
+add_executable(sandbox_tests sandbox/GrabOutputTest.cpp sandbox/SolverBoundsTest.cpp)
 target_include_directories(sandbox_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(sandbox_tests PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}" TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(sandbox_tests PRIVATE tether_sandbox GTest::gtest_main tether_warnings)
 gtest_discover_tests(sandbox_tests DISCOVERY_TIMEOUT 60)
 

@@ -5,7 +5,7 @@
 // (`sandbox run SCENE --compare all`, SolverComparison.h). A solver that gets worse on
 // any scene, or diverges where it did not, fails here; one that gets better passes (and
 // the table and tests/data/solver_bounds.txt are recorded again:
-//   TETHER_RECORD_SOLVER_BOUNDS=tests/data/solver_bounds.txt build/tests/scene_tests
+//   TETHER_RECORD_SOLVER_BOUNDS=tests/data/solver_bounds.txt build/tests/sandbox_tests
 //     --gtest_filter='SolverBounds.*'
 // then the README's table from `sandbox run SCENE --compare all` for every scene).
 
@@ -52,7 +52,7 @@ TEST(SolverBounds, EveryBuiltinSceneStaysWithinItsBoundUnderEverySolver) {
   std::ofstream out;
   if (record) {
     out.open(record);
-    out << "# scene solver max|C|_over_run rms|C|_at_end diverged (tests/scene/SolverBoundsTest.cpp)\n";
+    out << "# scene solver max|C|_over_run rms|C|_at_end diverged (tests/sandbox/SolverBoundsTest.cpp)\n";
     out.precision(3);
   }
   for (const std::string& scene : testing::builtinSceneIds()) {
@@ -60,7 +60,7 @@ TEST(SolverBounds, EveryBuiltinSceneStaysWithinItsBoundUnderEverySolver) {
     for (const sandbox::SolverRunSummary& run : runs) {
       const std::string key = scene + " " + run.solver;
       if (record) {
-        out << key << " " << run.maxError << " " << run.finalRms << " " << (run.diverged ? 1 : 0) << "\n";
+        out << key << " " << run.maxError << " " << run.finalRmsError << " " << (run.diverged ? 1 : 0) << "\n";
         continue;
       }
       const auto found = bounds.find(key);
@@ -69,8 +69,8 @@ TEST(SolverBounds, EveryBuiltinSceneStaysWithinItsBoundUnderEverySolver) {
       EXPECT_FALSE(run.diverged) << key;
       EXPECT_TRUE(within(run.maxError, found->second.maxError))
           << key << ": max |C| over the run " << run.maxError << ", the table's " << found->second.maxError;
-      EXPECT_TRUE(within(run.finalRms, found->second.finalRms))
-          << key << ": rms |C| at the end " << run.finalRms << ", the table's " << found->second.finalRms;
+      EXPECT_TRUE(within(run.finalRmsError, found->second.finalRms))
+          << key << ": rms |C| at the end " << run.finalRmsError << ", the table's " << found->second.finalRms;
     }
   }
   if (record) GTEST_SKIP() << "recorded " << record;

@@ -21,6 +21,7 @@ template <int D>
 void DirectSolver<D>::warmStart(SolverContext<D>& context) {
   Solver<D>::warmStart(context);
   solved_ = false;
+  solvedRows_ = context.rows.data();
   fallback_ = false;
   projected_ = false;
   positionError_ = PositionError{};
@@ -44,6 +45,10 @@ PositionError measurePositionError(const PositionContext<D>& context) {
 template <int D>
 void DirectSolver<D>::iterate(SolverContext<D>& context) {
   const std::span<Body<D>> bodies = context.bodies;
+  if (context.rows.data() != solvedRows_) {  // other rows (split impulse's): solve them too
+    solvedRows_ = context.rows.data();
+    solved_ = fallback_ = false;
+  }
   if (fallback_) {  // no exact answer this substep: iterate as Gauss-Seidel does
     fallbackSolver_.iterate(context);
     return;

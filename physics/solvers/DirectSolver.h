@@ -54,6 +54,11 @@ class DirectSolver final : public Solver<D> {
   int positionIterations(const SolverSettings& settings) const override {
     return settings.projectPositions ? maxNewtonSteps : 0;
   }
+  // Split impulse: one exact solve of the position rows; none with the projection on
+  // (the Newton steps are the position correction).
+  int splitImpulseIterations(const SolverSettings& settings) const override {
+    return !settings.projectPositions && settings.stabilisation == Stabilisation::Split ? 1 : 0;
+  }
   // One Newton step of all rows at once.
   void projectPositions(PositionContext<D>& context) override;
   // Halvings of a Newton step that makes |C| larger, before the step is given up: near a
@@ -75,6 +80,7 @@ class DirectSolver final : public Solver<D> {
   std::vector<typename Space<D>::Vec> linearShift_;
   std::vector<typename Space<D>::Angular> angularShift_;
   bool solved_ = false;
+  const Row<D>* solvedRows_ = nullptr;  // the rows solved_ is for (the substep's, or split impulse's)
   // K singular (redundant rows, no unique answer): this substep iterates with
   // Gauss-Seidel instead, which finds a least-squares-like compromise.
   bool fallback_ = false;

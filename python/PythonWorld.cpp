@@ -47,6 +47,10 @@ class BothSinks final : public TraceSink {
     first_.record(where, row);
     second_.record(where, row);
   }
+  void constraintBroke(const TracePoint& where, int constraintIndex) override {
+    first_.constraintBroke(where, constraintIndex);
+    second_.constraintBroke(where, constraintIndex);
+  }
 
  private:
   TraceSink& first_;

@@ -36,6 +36,7 @@ tether_test_suite(physics_tests
   physics/FinalStatesTest.cpp
   physics/DirectSolverTest.cpp
   physics/RowColouringTest.cpp
+  physics/BreakableTest.cpp
 )
 target_compile_definitions(physics_tests PRIVATE TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

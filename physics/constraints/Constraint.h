@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/constraints/BreakLimit.h"
 #include "physics/constraints/Row.h"
 
 namespace tether {
@@ -82,6 +83,16 @@ class Constraint {
   bool userInput() const { return userInput_; }
   void setUserInput(bool userInput) { userInput_ = userInput; }
 
+  // A breakable constraint (BreakLimit.h): once the force or torque it carried over a
+  // step passed its limit, it is broken and has no rows in a world's solve from the
+  // next step on (rowsInSolve() is 0); it still has rowCount() rows of its own (impulses,
+  // saved state), all zero.
+  const BreakLimit& breakLimit() const { return breakLimit_; }
+  void setBreakLimit(const BreakLimit& limit) { breakLimit_ = limit; }
+  bool broken() const { return broken_; }
+  void setBroken(bool broken) { broken_ = broken; }
+  int rowsInSolve() const { return broken_ ? 0 : rowCount(); }
+
   // lambda of each row at the end of the last substep, for warm starting the next one.
   std::array<double, maxRows>& accumulatedImpulse() { return accumulatedImpulse_; }
   const std::array<double, maxRows>& accumulatedImpulse() const { return accumulatedImpulse_; }
@@ -123,6 +134,8 @@ class Constraint {
   Vec anchorB_;
   bool collideConnected_ = false;
   bool userInput_ = false;
+  BreakLimit breakLimit_;
+  bool broken_ = false;
   std::array<double, maxRows> accumulatedImpulse_{};
   std::array<double, maxRows> lastStepImpulse_{};
 };

@@ -421,6 +421,12 @@ class SceneBuilder {
       constraint = std::make_unique<BallSocketConstraint<D>>(name, a, b, anchorA, anchorB);
     }
     constraint->setCollideConnected(collideConnected);
+    // Breakable (BreakLimit.h): break_force in N on the force rows, break_torque in N m on
+    // the torque rows; either or both, each a positive number (none: never breaks).
+    BreakLimit limit;
+    limit.force = fields.positive("break_force").value_or(limit.force);
+    limit.torque = fields.positive("break_torque").value_or(limit.torque);
+    constraint->setBreakLimit(limit);
     fields.rejectUnknownFields();
     world.addConstraint(std::move(constraint));
   }

@@ -59,6 +59,13 @@ class Solver {
 
   virtual void iterate(SolverContext<D>& context) = 0;
 
+  // The force (N, or torque in N m) a row applied over a step of length dt, from the sum
+  // of its lambda over the step's substeps (Constraint::lastStepImpulse): what breakable
+  // constraints are measured by (BreakLimit.h). Every solver here keeps lambda as an
+  // impulse (XPBD too: it divides its position update by h), so F = sum lambda / dt. A
+  // solver whose lambda is something else (a force already) overrides this one function.
+  virtual double rowForce(double stepImpulse, double dt) const { return stepImpulse / dt; }
+
   // Velocity iterations without bias after the positions have moved (soft step's relax
   // pass); most solvers have none.
   virtual int relaxIterations(const SolverSettings&) const { return 0; }

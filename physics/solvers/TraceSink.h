@@ -41,13 +41,17 @@ struct TracePoint {
   long step = 0;
   int substep = 0;
   int iteration = 0;
-  const char* phase = "velocity";  // "velocity" iterations of the solve, or "relax"
+  const char* phase = "velocity";  // "velocity" iterations of the solve, "relax", or "break"
 };
 
 class TraceSink {
  public:
   virtual ~TraceSink() = default;
   virtual void record(const TracePoint& where, const RowIterationRecord& row) = 0;
+  // A breakable constraint broke at the end of the step (BreakLimit.h): called once per
+  // constraint, with `where` the step's last substep and phase "break", before the world
+  // lays out its rows without it. Its rows are still in World::rows() at their places.
+  virtual void constraintBroke(const TracePoint& /*where*/, int /*constraintIndex*/) {}
 };
 
 }  // namespace tether

@@ -35,6 +35,7 @@ ConstraintErrorSummary constraintErrors(const World<D>& world) {
   size_t counted = 0;
   for (const auto& constraint : world.constraints()) {
     if (constraint->userInput()) continue;  // a grab's pull towards the cursor is no joint's error
+    if (constraint->broken()) continue;     // holds nothing any more (BreakLimit.h)
     const double error = constraint->positionError(world.bodies());
     summary.max = std::max(summary.max, error);
     sumOfSquares += error * error;
@@ -76,7 +77,7 @@ double potentialEnergy(const World<D>& world) {
   std::array<Row<D>, Constraint<D>::maxRows> rows;
   for (const auto& constraint : world.constraints()) {
     const std::string_view type = constraint->typeName();
-    if (type != "spring" && type != "orientation") continue;
+    if ((type != "spring" && type != "orientation") || constraint->broken()) continue;
     constraint->buildRows(world.bodies(), rows.data());
     for (int r = 0; r < constraint->rowCount(); ++r) {
       const Row<D>& row = rows[size_t(r)];

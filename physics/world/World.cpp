@@ -1,6 +1,7 @@
 #include "physics/world/World.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -53,7 +54,7 @@ Constraint<D>& World<D>::addConstraint(std::unique_ptr<Constraint<D>> constraint
   // The rows of the step under way were laid out for the constraints it started with.
   if (!atStepStart()) throw std::logic_error("constraints can only be added between steps");
   if (!constraint->collideConnected()) joinedPairs_.insert(bodyPairKey(constraint->bodyA(), constraint->bodyB()));
-  const int count = constraint->rowCount();
+  const int count = constraint->rowsInSolve();
   // The last substep's rows (once there are any) stay readable between steps (the
   // drawing, the solver panel): blank rows for the newcomer, between the other
   // constraints' and the contacts'.
@@ -78,7 +79,7 @@ void World<D>::removeConstraint(const Constraint<D>& constraint) {
   if (found == constraints_.end()) throw std::invalid_argument("the constraint '" + constraint.name() + "' is not this world's");
   const size_t index = size_t(found - constraints_.begin());
   const int first = rowOffsets_[index];
-  const int count = constraint.rowCount();
+  const int count = constraint.rowsInSolve();
   if (!rows_.empty() && rows_.size() >= size_t(jointRows_)) rows_.erase(rows_.begin() + first, rows_.begin() + first + count);
   constraints_.erase(found);
   rowOffsets_.erase(rowOffsets_.begin() + long(index));
@@ -153,6 +154,7 @@ void World<D>::beginStep() {
   applyPendingSettings();
   for (const auto& controller : controllers_) controller->beforeStep(*this);
   updateContacts();
+  brokenInLastStep_.clear();
   stepBegun_ = true;
 }
 
@@ -244,6 +246,7 @@ void World<D>::advancePhase() {
     case StepPhase::StoreImpulses:
       storeImpulses();
       phase_ = StepPhase::IntegrateVelocities;
+      if (substep_ + 1 >= settings_.solver.substeps) breakOverloadedConstraints();
       if (++substep_ >= settings_.solver.substeps) {
         substep_ = 0;
         ++stepCount_;
@@ -304,12 +307,14 @@ void World<D>::layOutRows() {
   int total = 0;
   for (size_t i = 0; i < constraints_.size(); ++i) {
     rowOffsets_[i] = total;
-    total += constraints_[i]->rowCount();
+    total += constraints_[i]->rowsInSolve();
   }
   jointRows_ = total;
   rows_.resize(size_t(total) + contacts().size() * size_t(D));
   rowOwners_.clear();
-  for (const auto& constraint : constraints_) rowOwners_.push_back(constraint.get());
+  for (const auto& constraint : constraints_) {
+    if (!constraint->broken()) rowOwners_.push_back(constraint.get());
+  }
   for (const auto& contact : contacts()) rowOwners_.push_back(contact.get());
   rowsLaidOut_ = true;
 }
@@ -330,7 +335,9 @@ void World<D>::buildRows(double h) {
     constraint.buildRows(bodies_, rows);
     loadWarmStart(constraint, rows, warm);
   };
-  for (size_t i = 0; i < constraints_.size(); ++i) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    if (!constraints_[i]->broken()) build(*constraints_[i], rows_.data() + rowOffsets_[i]);
+  }
   for (size_t k = 0; k < contacts().size(); ++k) build(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
   auto context = solverContext(h);
   solver_->prepare(context);
@@ -353,8 +360,48 @@ void World<D>::integratePositions(double h) {
 template <int D>
 void World<D>::storeImpulses() {
   auto store = [&](Constraint<D>& constraint, const Row<D>* rows) { storeWarmStart(constraint, rows, substep_ == 0); };
-  for (size_t i = 0; i < constraints_.size(); ++i) store(*constraints_[i], rows_.data() + rowOffsets_[i]);
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    Constraint<D>& constraint = *constraints_[i];
+    if (!constraint.broken()) {
+      store(constraint, rows_.data() + rowOffsets_[i]);
+    } else if (substep_ == 0) {  // a broken constraint applies nothing
+      constraint.accumulatedImpulse().fill(0.0);
+      constraint.lastStepImpulse().fill(0.0);
+    }
+  }
   for (size_t k = 0; k < contacts().size(); ++k) store(*contacts()[k], rows_.data() + jointRows_ + int(k) * D);
+}
+
+// The force and torque of the step just taken, from each row's impulse over the step
+// (Solver::rowForce) and the rows' Jacobians (BreakLimit.h).
+template <int D>
+JointLoad World<D>::constraintLoad(int constraintIndex) const {
+  const Constraint<D>& constraint = *constraints_[size_t(constraintIndex)];
+  const int count = constraint.rowsInSolve();
+  if (count == 0 || rows_.size() < size_t(jointRows_)) return {};
+  std::array<double, Constraint<D>::maxRows> forces{};
+  for (int j = 0; j < count; ++j) forces[size_t(j)] = solver_->rowForce(constraint.lastStepImpulse()[size_t(j)], settings_.dt);
+  return jointLoad(rows_.data() + rowOffsets_[size_t(constraintIndex)], forces.data(), count);
+}
+
+// At the end of a step's last substep: every breakable constraint whose load passed its
+// limit breaks. It keeps the impulse it broke with (the state file reports it) but
+// starts no later substep from it; the rows are laid out again without it at the next
+// step. The bodies it joined still do not collide with each other (its two halves
+// start in each other's corners).
+template <int D>
+void World<D>::breakOverloadedConstraints() {
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    Constraint<D>& constraint = *constraints_[i];
+    if (constraint.broken() || !constraint.breakLimit().breakable()) continue;
+    const JointLoad load = constraintLoad(int(i));
+    if (!breaksUnder(constraint.breakLimit(), load)) continue;
+    if (traceSink_) traceSink_->constraintBroke(TracePoint{stepCount_ + 1, substep_, 0, "break"}, int(i));
+    constraint.setBroken(true);
+    constraint.accumulatedImpulse().fill(0.0);
+    brokenInLastStep_.push_back({int(i), load});
+    rowsLaidOut_ = false;
+  }
 }
 
 template <int D>
@@ -386,7 +433,7 @@ WorldState<D> World<D>::saveState() const {
   }
   for (const auto& constraint : constraints_) {
     if (constraint->userInput()) continue;  // the user's hand, not the world's
-    ConstraintState saved{constraint->accumulatedImpulse(), constraint->lastStepImpulse(), {}};
+    ConstraintState saved{constraint->accumulatedImpulse(), constraint->lastStepImpulse(), {}, constraint->broken()};
     constraint->saveOwnState(saved.own);
     state.constraints.push_back(std::move(saved));
   }
@@ -436,9 +483,12 @@ void World<D>::restoreState(const WorldState<D>& state) {
     b.torque = saved.torque;
     b.updateWorldInertia();
   }
+  bool brokenChanged = false;
   for (size_t i = 0; i < constraints_.size(); ++i) {
     constraints_[i]->accumulatedImpulse() = state.constraints[i].warmStart;
     constraints_[i]->lastStepImpulse() = state.constraints[i].lastStep;
+    brokenChanged = brokenChanged || constraints_[i]->broken() != state.constraints[i].broken;
+    constraints_[i]->setBroken(state.constraints[i].broken);
   }
   typename ContactManager<D>::Contacts contacts;
   for (const ContactState<D>& c : state.contacts) {
@@ -453,6 +503,9 @@ void World<D>::restoreState(const WorldState<D>& state) {
   // Controllers last: they may read (or, as a terrain does, change) the restored world.
   for (size_t i = 0; i < controllers_.size(); ++i) controllers_[i]->restoreState(*this, state.controllers[i]);
   rowsLaidOut_ = false;
+  brokenInLastStep_.clear();
+  // rowOffset() and rows() follow the broken constraints at once (a drawing between steps).
+  if (brokenChanged) layOutRows();
   stepCount_ = state.stepCount;
   timeBase_ = state.timeBase;
   stepsAtTimeBase_ = state.stepsAtTimeBase;

@@ -115,6 +115,17 @@ class World {
   int rowOffset(int constraintIndex) const { return rowOffsets_[constraintIndex]; }
   const Solver<D>& solver() const { return *solver_; }
 
+  // --- breakable constraints (BreakLimit.h) ------------------------------------------
+  // The force and torque constraint i carried over the last step (zero once broken).
+  JointLoad constraintLoad(int constraintIndex) const;
+  // The constraints that broke at the end of the last step, in constraint order, each
+  // with the load that broke it.
+  struct ConstraintBreak {
+    int constraint = 0;
+    JointLoad load;
+  };
+  std::span<const ConstraintBreak> brokenInLastStep() const { return brokenInLastStep_; }
+
   // True when every body's pose and velocity is finite.
   bool isFinite() const;
 
@@ -139,6 +150,7 @@ class World {
   void buildRows(double h);
   void integratePositions(double h);
   void storeImpulses();
+  void breakOverloadedConstraints();
   void updateContacts();
   void projectPositions();
   StepPhase phaseAfterPositions(int relaxDone, int projectionsDone) const;
@@ -162,6 +174,7 @@ class World {
   std::vector<Row<D>> rows_;
   std::vector<const Constraint<D>*> rowOwners_;  // the constraints with rows, in row order
   bool rowsLaidOut_ = true;
+  std::vector<ConstraintBreak> brokenInLastStep_;
 
   StepPhase phase_ = StepPhase::IntegrateVelocities;
   int substep_ = 0;

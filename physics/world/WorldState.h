@@ -36,6 +36,7 @@ struct ConstraintState {
   std::array<double, 8> warmStart{};  // lambda of each row at the end of the last substep
   std::array<double, 8> lastStep{};   // the impulse of each row over the last step
   OwnState own;
+  bool broken = false;  // a breakable constraint that broke (BreakLimit.h)
 };
 
 template <int D>

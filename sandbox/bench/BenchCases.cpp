@@ -149,6 +149,7 @@ const char* metricName(BenchMetric metric) {
     case BenchMetric::JointErrorOverRun: return "max_joint_error_run";
     case BenchMetric::JointErrorAtEnd: return "max_joint_error_end";
     case BenchMetric::EnergyDrift: return "energy_drift";
+    case BenchMetric::EquilibriumAtEnd: return "equilibrium_error";
   }
   return "?";
 }
@@ -224,6 +225,10 @@ std::vector<BenchCase> benchCases() {
   add("joint_grid", "joint grid 100 x 100", "case 10", jointGridScene(100, 2.0), BenchMetric::JointErrorOverRun, false);
   cases.back().shortSweep = true;
   add("weld_cantilever", "weld cantilever", "case 16", builtinScene("weld_cantilever"), BenchMetric::JointErrorOverRun, false);
+  add("stiff_rod", "stiff rod (AVBD)", "case 16", builtinScene("stiff_rod"), BenchMetric::JointErrorOverRun, false);
+  // Boxes of 1 to 32 m stacked at rest, touching: the rest position is the start.
+  add("stack_ratio", "stack of rising mass (1 to 1,024 kg)", "contacts", builtinScene("stack_ratio"),
+      BenchMetric::EquilibriumAtEnd, false, true);
   add("spring_ratio", "spring ratio (1e3 : 1e6 N/m)", "case 15", builtinScene("spring_ratio"), BenchMetric::EnergyDrift, false);
   add("newtons_cradle", "Newton's cradle", "contacts", builtinScene("newtons_cradle"), BenchMetric::EnergyDrift, false);
   return cases;

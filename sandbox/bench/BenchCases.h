@@ -23,6 +23,8 @@ enum class BenchMetric {
   JointErrorOverRun,  // max over steps of the largest joint error (m)
   JointErrorAtEnd,    // the largest joint error at the end (m): for scenes that start violated
   EnergyDrift,        // |E_end - E_0| / max(|E_0|, largest kinetic energy): undamped scenes
+  EquilibriumAtEnd,   // the largest distance of a body from its exact rest position at the
+                      // end (m): a stack on contacts that sinks, slides or topples
 };
 
 const char* metricName(BenchMetric metric);

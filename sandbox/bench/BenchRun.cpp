@@ -200,6 +200,7 @@ double rankedError(const BenchCase& benchCase, const BenchResult& result) {
     case BenchMetric::JointErrorOverRun: return result.maxJointErrorRun;
     case BenchMetric::JointErrorAtEnd: return result.maxJointErrorEnd;
     case BenchMetric::EnergyDrift: return result.energyDriftMax;
+    case BenchMetric::EquilibriumAtEnd: return result.equilibriumError;
   }
   return result.maxJointErrorRun;
 }

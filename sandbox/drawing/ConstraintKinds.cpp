@@ -7,7 +7,7 @@ namespace tether::sandbox {
 namespace {
 
 // The type names (Constraint::typeName()) of each kind, index for index with constraintKinds().
-constexpr const char* typeNames[] = {"distance", "rope", "ball_socket", "hinge", "weld", "prismatic", "spring", "contact"};
+constexpr const char* typeNames[] = {"distance", "rope", "ball_socket", "hinge", "weld", "prismatic", "spring", "contact", "broken"};
 
 }  // namespace
 
@@ -21,6 +21,7 @@ const std::vector<ConstraintKind>& constraintKinds() {
       {"prismatic", {0.60f, 0.55f, 0.08f}},  // olive
       {"spring", {0.25f, 0.45f, 0.75f}},     // blue
       {"contact", {0.10f, 0.62f, 0.30f}},    // green
+      {"broken", {0.95f, 0.40f, 0.05f}},     // orange: a breakable constraint that broke
   };
   return kinds;
 }
@@ -41,7 +42,7 @@ template <int D>
 KindSet kindsIn(const World<D>& world) {
   KindSet kinds = 0;
   for (const auto& constraint : world.constraints()) {
-    const int index = constraintKindIndex(constraint->typeName());
+    const int index = constraintKindIndex(constraint->broken() ? "broken" : constraint->typeName());
     if (index >= 0) kinds |= KindSet(1) << index;
   }
   if (!world.contacts().empty()) kinds |= KindSet(1) << constraintKindIndex("contact");

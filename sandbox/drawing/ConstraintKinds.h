@@ -1,7 +1,9 @@
 #pragma once
 // The kinds of constraint as frames name and colour them: `--colour-by type` draws each
 // kind in its own colour, and its legend lists the kinds a scene has, in this order.
-// Contacts are a kind too (the green dots and normals of the step's contacts).
+// Contacts are a kind too (the green dots and normals of the step's contacts), and so
+// are broken constraints (BreakLimit.h: drawn snapped, in their own colour, whatever
+// their type).
 
 #include <cstdint>
 #include <string>

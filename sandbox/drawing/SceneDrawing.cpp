@@ -270,6 +270,21 @@ void addCoil(render::DrawList& list, const Vec3& a, const Vec3& b, float width, 
   }
 }
 
+// A broken constraint, whatever its kind or the colouring: a ball in the broken kind's
+// colour at each of its anchors and, once they have come apart, a short stub from each
+// towards the other (a third of the way, at most a few rod widths): two dangling halves.
+void addBrokenConstraint(render::DrawList& list, const Vec3& pa, const Vec3& pb, const Scale& scale) {
+  const Colour colour = kindColour("broken");
+  const Vec3 gap = pb - pa;
+  const float length = gap.norm();
+  if (length > 0.5f * scale.rod) {
+    const Vec3 stub = gap / length * std::min(length / 3.0f, 6.0f * scale.rod);
+    list.tubes.push_back({pa, Vec3(pa + stub), 0.6f * scale.rod, colour, true});
+    list.tubes.push_back({pb, Vec3(pb - stub), 0.6f * scale.rod, colour, true});
+  }
+  for (const Vec3& anchor : {pa, pb}) list.spheres.push_back({anchor, 1.4f * scale.rod, colour});
+}
+
 // A constraint drawn in `colour`: its value's (|C|, |lambda|) or its kind's.
 template <int D>
 void addConstraint(render::DrawList& list, const World<D>& world, const Constraint<D>& constraint,
@@ -282,6 +297,10 @@ void addConstraint(render::DrawList& list, const World<D>& world, const Constrai
   const auto* ropeConstraint = dynamic_cast<const RopeConstraint<D>*>(&constraint);
   if (ropeConstraint && !ropeConstraint->attached()) return;  // a released ninja rope
   if (type == "orientation") return;                           // no points to draw
+  if (constraint.broken()) {  // snapped (BreakLimit.h): two stubs, one on each body
+    addBrokenConstraint(list, pa, pb, scale);
+    return;
+  }
   if (type == "mouse") {  // the grab: a thin line from the cursor to the point pulled, in front
     list.frontTubes.push_back({pa, pb, 0.35f * scale.rod, grabColour, false});
     list.spheres.push_back({pb, 1.4f * scale.rod, grabColour});
@@ -424,6 +443,7 @@ double impulseMagnitude(const Constraint<D>& constraint) {
 // What a constraint is coloured by: |C| or |lambda| of the last step.
 template <int D>
 double colourValue(const World<D>& world, const Constraint<D>& constraint, ColourBy colourBy) {
+  if (constraint.broken()) return 0.0;  // holds nothing: drawn in its own colour
   if (colourBy == ColourBy::Error) return constraint.positionError(world.bodies());
   if (colourBy == ColourBy::Impulse) return impulseMagnitude(constraint);
   return 0.0;
@@ -436,7 +456,7 @@ Vec3 impulseOnBodyB(const World<D>& world, int constraintIndex) {
   const auto& constraint = *world.constraints()[size_t(constraintIndex)];
   Vec3 impulse = Vec3::Zero();
   if (world.rows().empty()) return impulse;
-  for (int r = 0; r < constraint.rowCount(); ++r) {
+  for (int r = 0; r < constraint.rowsInSolve(); ++r) {
     const Row<D>& row = world.rows()[size_t(world.rowOffset(constraintIndex) + r)];
     impulse += toVec3(typename Space<D>::Vec(row.linearB * row.lambda));
   }
@@ -577,6 +597,10 @@ render::DrawList buildDrawList(const World<D>& world, const DrawOptions& options
       const Body<D>& b = world.bodies()[size_t(constraint->bodyB())];
       Vec3 middle = 0.5f * (toVec3(a.worldPoint(constraint->anchorA())) + toVec3(b.worldPoint(constraint->anchorB())));
       if constexpr (D == 2) middle.z() = scale.frontZ;
+      if (constraint->broken()) {
+        list.labels.push_back({middle, constraint->name() + "  broken", labelColour});
+        continue;
+      }
       list.labels.push_back({middle, constraint->name() + "  C " + displayNumber(constraint->positionError(world.bodies())) +
                                          "  lambda " + displayNumber(impulseMagnitude(*constraint)),
                              labelColour});

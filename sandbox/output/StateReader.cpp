@@ -108,6 +108,7 @@ WorldState<D> readState(JsonFields& resume, const World<D>& world) {
     s.warmStart = readRows(c, "warm_start", rows);
     s.lastStep = readRows(c, "last_step", rows);
     s.own = readNumbers(c, "own");
+    s.broken = c.boolean("broken").value_or(false);
     c.rejectUnknownFields();
     state.constraints.push_back(std::move(s));
   }

@@ -73,7 +73,9 @@ ordered_json resumeJson(const World<D>& world) {
     if (constraint->userInput()) continue;  // a grab: not part of the state
     const ConstraintState& c = state.constraints[saved++];
     const int rows = constraint->rowCount();
-    constraints.push_back({{"warm_start", rowsJson(c.warmStart, rows)}, {"last_step", rowsJson(c.lastStep, rows)}, {"own", numbers(c.own)}});
+    ordered_json saved = {{"warm_start", rowsJson(c.warmStart, rows)}, {"last_step", rowsJson(c.lastStep, rows)}, {"own", numbers(c.own)}};
+    if (c.broken) saved["broken"] = true;  // only then: states of unbroken scenes read as before
+    constraints.push_back(std::move(saved));
   }
   resume["constraints"] = std::move(constraints);
   ordered_json contacts = ordered_json::array();
@@ -131,10 +133,14 @@ void writeState(std::ostream& out, const SceneInfo& info, const World<D>& world)
     const int rows = constraint->rowCount();
     const auto& impulse = constraint->lastStepImpulse();
     ordered_json impulseJson = rows > 1 ? rowsJson(impulse, rows) : ordered_json(impulse[0]);
-    constraints.push_back({{"name", constraint->name()},
-                           {"type", constraint->typeName()},
-                           {"error", constraint->positionError(world.bodies())},
-                           {"impulse", std::move(impulseJson)}});
+    ordered_json entry = {{"name", constraint->name()},
+                          {"type", constraint->typeName()},
+                          {"error", constraint->broken() ? 0.0 : constraint->positionError(world.bodies())},
+                          {"impulse", std::move(impulseJson)}};
+    // A breakable constraint says whether it broke (BreakLimit.h); a broken one holds
+    // nothing, so it has no error.
+    if (constraint->breakLimit().breakable()) entry["broken"] = constraint->broken();
+    constraints.push_back(std::move(entry));
   }
   state["constraints"] = std::move(constraints);
 

@@ -56,22 +56,66 @@ std::vector<std::string> traceColumns() {
 template <int D>
 TraceLineSink<D>::TraceLineSink(const World<D>& world, const TraceFilter& filter) : world_(world), filter_(filter) {
   const auto& constraints = world.constraints();
-  std::vector<char> wanted(constraints.size(), filter.constraints.empty() ? 1 : 0);
+  wanted_.assign(constraints.size(), filter.constraints.empty() ? 1 : 0);
   for (const std::string& name : filter.constraints) {
     bool found = false;
     for (size_t c = 0; c < constraints.size(); ++c) {
-      if (constraints[c]->name() == name) wanted[c] = found = true;
+      if (constraints[c]->name() == name) wanted_[c] = found = true;
     }
     if (!found) throw CommandError("--trace-constraints: the scene has no constraint named '" + name + "'", exitUsage);
   }
+  nameRows();
+}
+
+// Each row of World::rows() named after its constraint, as the rows are laid out: a
+// broken constraint has none (BreakLimit.h).
+template <int D>
+void TraceLineSink<D>::nameRows() {
+  const auto& constraints = world_.constraints();
+  constraintName_.clear();
+  rowInConstraint_.clear();
+  selected_.clear();
+  selectedRows_ = 0;
   for (size_t c = 0; c < constraints.size(); ++c) {
-    for (int r = 0; r < constraints[c]->rowCount(); ++r) {
+    for (int r = 0; r < constraints[c]->rowsInSolve(); ++r) {
       constraintName_.push_back(constraints[c]->name());
       rowInConstraint_.push_back(r);
-      selected_.push_back(wanted[c]);
-      selectedRows_ += wanted[c];
+      selected_.push_back(wanted_[c]);
+      selectedRows_ += wanted_[c];
     }
   }
+}
+
+// A break is one line per row of the constraint, phase "break", iteration 0, after the
+// step's last iteration: lambda is the row's impulse over the whole step (the sum over
+// its substeps), lower and upper the impulse the limit allows in a step (-limit dt,
+// limit dt; the force limit on force rows, the torque limit on torque rows), clamped
+// true. Then the rows are named again, without the broken constraint's.
+template <int D>
+void TraceLineSink<D>::constraintBroke(const TracePoint& where, int constraintIndex) {
+  const Constraint<D>& constraint = *world_.constraints()[size_t(constraintIndex)];
+  const bool inSteps = where.step >= filter_.firstStep && (filter_.lastStep == -1 || where.step <= filter_.lastStep);
+  if (inSteps && wanted_[size_t(constraintIndex)]) {
+    const double dt = world_.settings().dt;
+    for (int r = 0; r < constraint.rowCount(); ++r) {
+      const int index = world_.rowOffset(constraintIndex) + r;
+      const Row<D>& row = world_.rows()[size_t(index)];
+      const double limit = isTorqueRow(row) ? constraint.breakLimit().torque : constraint.breakLimit().force;
+      RowIterationRecord record;
+      record.row = index;
+      record.C = row.C;
+      record.bias = row.bias;
+      record.effectiveMass = row.effectiveMass;
+      record.lambda = constraint.lastStepImpulse()[size_t(r)];
+      record.lower = -limit * dt;
+      record.upper = limit * dt;
+      record.clamped = true;
+      record.jvAfter = -row.bias;  // no residual: the row is gone
+      writeLine(TraceLine{where, constraint.name(), r, record});
+      ++lines_;
+    }
+  }
+  nameRows();
 }
 
 template <int D>

@@ -2,7 +2,8 @@
 // The solver trace as lines: one line per row per solver iteration, with the columns
 //   step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,
 //   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda
-// where row counts from 0 within its constraint and residual = |jv_after + bias|, the
+// (and, when a breakable constraint breaks, a line per row of it with phase "break",
+// TraceLineSink::constraintBroke) where row counts from 0 within its constraint and residual = |jv_after + bias|, the
 // amount by which the row's velocity equation J v + b = 0 is still unmet (for a clamped
 // row it is not meant to be met), and exact_lambda is the direct solution of the same
 // rows at the start of the solve (what the iterations are heading for).
@@ -77,6 +78,7 @@ class TraceLineSink : public TraceSink {
   // Throws CommandError for a constraint name the world does not have.
   TraceLineSink(const World<D>& world, const TraceFilter& filter);
   void record(const TracePoint& where, const RowIterationRecord& row) final;
+  void constraintBroke(const TracePoint& where, int constraintIndex) final;
   long lines() const { return lines_; }
   // Rows the filter lets through, per iteration.
   long rowsPerIteration() const { return selectedRows_; }
@@ -85,8 +87,11 @@ class TraceLineSink : public TraceSink {
   virtual void writeLine(const TraceLine& line) = 0;
 
  private:
+  void nameRows();
+
   const World<D>& world_;
   TraceFilter filter_;
+  std::vector<char> wanted_;  // per constraint: let through by the filter
   std::vector<std::string> constraintName_;  // per row of World::rows()
   std::vector<int> rowInConstraint_;
   std::vector<char> selected_;

@@ -15,7 +15,7 @@ void SolverLab::attach(World<D>& world) {
     rowInConstraint_.clear();
     names_.clear();
     auto add = [&](const Constraint<D>& constraint) {
-      for (int r = 0; r < constraint.rowCount(); ++r) {
+      for (int r = 0; r < constraint.rowsInSolve(); ++r) {
         constraintOfRow_.push_back(int(names_.size()));
         rowInConstraint_.push_back(r);
       }

@@ -429,3 +429,50 @@ TEST_F(Cli, CompareWithFramesOrSnapshotWritesTiledFrames) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace tether::testing;
+
+// Breakable joints as a user sees them: the trace's "break" lines (step, the last
+// substep, iteration 0, one per row), "broken" in the state file for breakable
+// constraints only, and a run resumed from a state after the break goes on as the run
+// straight through (the broken joint stays broken).
+TEST_F(Cli, BreakableJointsBreakInTheTraceAndTheState) {
+  const fs::path trace = dir_ / "trace.csv", state = dir_ / "state.json";
+  Result r = run("run snapping_bridge --solver gauss-seidel --steps 60 --trace-steps 50:60 --trace " + trace.string() +
+                 " --state-out " + state.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(readAll(trace));
+  std::string line;
+  std::vector<std::string> breaks;
+  while (std::getline(lines, line)) {
+    if (line.find(",break,") != std::string::npos) breaks.push_back(line);
+  }
+  // gauss-seidel at the scene's 4 substeps: joint10's two point rows break in step 54.
+  ASSERT_EQ(breaks.size(), 2u) << readAll(trace).substr(0, 400);
+  EXPECT_TRUE(startsWith(breaks[0], "54,3,0,joint10,0,")) << breaks[0];
+  EXPECT_TRUE(startsWith(breaks[1], "54,3,0,joint10,1,")) << breaks[1];
+  const nlohmann::json s = nlohmann::json::parse(readAll(state));
+  for (const auto& c : s["constraints"]) {
+    EXPECT_EQ(c["broken"].get<bool>(), c["name"] == "joint10") << c.dump();
+    if (c["name"] == "joint10") EXPECT_EQ(c["error"].get<double>(), 0.0);
+  }
+  // A scene without breakable constraints says nothing of breaking.
+  r = run("run pendulum --steps 2 --state-out " + state.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(readAll(state).find("broken"), std::string::npos);
+
+  const fs::path first = dir_ / "first.json", resumed = dir_ / "resumed.json", straight = dir_ / "straight.json";
+  ASSERT_EQ(run("run snapping_bridge --solver gauss-seidel --steps 60 --state-out " + first.string()).status, 0);
+  r = run("run snapping_bridge --solver gauss-seidel --steps 30 --resume " + first.string() + " --state-out " +
+          resumed.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(run("run snapping_bridge --solver gauss-seidel --steps 90 --state-out " + straight.string()).status, 0);
+  const nlohmann::json a = nlohmann::json::parse(readAll(resumed)), b = nlohmann::json::parse(readAll(straight));
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["bodies"], b["bodies"]);
+  EXPECT_EQ(a["constraints"], b["constraints"]);
+}
+
+}  // namespace

@@ -130,3 +130,30 @@ TEST(SceneError, RepeatedKeysAreNamedWithTheirPath) {
 
 }  // namespace
 }  // namespace tether
+
+namespace tether {
+namespace {
+
+TEST(SceneError, BreakLimitsArePositiveNumbers) {
+  auto withLimit = [](const std::string& field) {
+    return std::string(R"({ "dimension": 2, )") + twoBodies +
+           R"(, "constraints": [ { "type": "distance", "a": "pin", "b": "bob", )" + field + " } ] }";
+  };
+  for (const char* bad : {R"("break_force": 0)", R"("break_force": -5)", R"("break_force": "strong")",
+                          R"("break_torque": -1)", R"("break_torque": [1])"}) {
+    const SceneError e = errorFrom(withLimit(bad));
+    const std::string field = std::string(bad).find("torque") != std::string::npos ? "break_torque" : "break_force";
+    EXPECT_EQ(e.field(), "constraints[0]." + field) << bad;
+    EXPECT_NE(std::string(e.what()).find("scene.json"), std::string::npos) << e.what();
+  }
+  const SceneError zero = errorFrom(withLimit(R"("break_force": 0)"));
+  EXPECT_NE(std::string(zero.what()).find("a positive number"), std::string::npos) << zero.what();
+  // Given: the constraint breaks above it; both may be given.
+  const Scene scene = loadScene(withLimit(R"("break_force": 12.5, "break_torque": 3)"), "ok.json");
+  const auto& constraint = *std::get<World<2>>(scene.world).constraints()[0];
+  EXPECT_EQ(constraint.breakLimit().force, 12.5);
+  EXPECT_EQ(constraint.breakLimit().torque, 3.0);
+}
+
+}  // namespace
+}  // namespace tether

@@ -456,7 +456,9 @@ TEST_F(Cli, BreakableJointsBreakInTheTraceAndTheState) {
   const nlohmann::json s = nlohmann::json::parse(readAll(state));
   for (const auto& c : s["constraints"]) {
     EXPECT_EQ(c["broken"].get<bool>(), c["name"] == "joint10") << c.dump();
-    if (c["name"] == "joint10") EXPECT_EQ(c["error"].get<double>(), 0.0);
+    if (c["name"] == "joint10") {
+      EXPECT_EQ(c["error"].get<double>(), 0.0);
+    }
   }
   // A scene without breakable constraints says nothing of breaking.
   r = run("run pendulum --steps 2 --state-out " + state.string());

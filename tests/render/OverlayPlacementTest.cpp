@@ -139,7 +139,10 @@ SceneCheck checkRun(const std::string& id, World<D>& world, const SceneInfo& inf
   const render::FrameLayout& layout = picture.layout;
   const std::string where = id + " at " + std::to_string(size.width) + "x" + std::to_string(size.height);
   EXPECT_FALSE(layout.overlay.empty()) << where;
-  EXPECT_FALSE(layout.legend.empty()) << where;
+  // The |C| legend is the constraints' scale: a scene of contacts only (stack_ratio) has none.
+  if (!world.constraints().empty()) {
+    EXPECT_FALSE(layout.legend.empty()) << where;
+  }
   EXPECT_FALSE(layout.scene.intersects(layout.overlay)) << where;
   EXPECT_FALSE(layout.scene.intersects(layout.legend)) << where;
   SceneCheck check;

@@ -2,7 +2,8 @@
 // The scenes `sandbox bench` measures: the peer scenes P1 to P4 and the hard cases of
 // the project's hard-case list (stretched chain, long hanging chains, mass ratios, heavy
 // and hanging ropes, the loaded bridge, a large time step, pendulum energy, a joint
-// grid, a welded cantilever, springs of very different stiffness, Newton's cradle).
+// grid, a welded cantilever and the AVBD paper's stiff rod, springs of very different
+// stiffness, the AVBD paper's stack of rising mass on contacts, Newton's cradle).
 //
 // Each case is an ordinary scene file (JSON, the same format as assets/scenes/): the
 // bench writes it into its output folder, so that `sandbox run DIR/scenes/ID.json`

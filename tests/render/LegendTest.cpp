@@ -94,6 +94,7 @@ TEST(Legend, ColouredByKindTheLegendListsTheKindsTheSceneHas) {
       {"twisting_bridge", {"rod"}},  // its orientation constraints are not drawn
       {"ninja_rope", {"rope", "contact"}},
       {"heavy_rope", {"pin"}},
+      {"snapping_bridge", {"hinge", "contact", "broken"}},  // broken by step 150: orange stubs
   };
   for (const auto& c : cases) {
     // At step 0 already, though contacts come only later (and the ninja rope is fired

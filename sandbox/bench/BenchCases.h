@@ -2,7 +2,8 @@
 // The scenes `sandbox bench` measures: the peer scenes P1 to P4 and the hard cases of
 // the project's hard-case list (stretched chain, long hanging chains, mass ratios, heavy
 // and hanging ropes, the loaded bridge, a large time step, pendulum energy, a joint
-// grid, a welded cantilever, springs of very different stiffness, Newton's cradle).
+// grid, a welded cantilever and the AVBD paper's stiff rod, springs of very different
+// stiffness, the AVBD paper's stack of rising mass on contacts, Newton's cradle).
 //
 // Each case is an ordinary scene file (JSON, the same format as assets/scenes/): the
 // bench writes it into its output folder, so that `sandbox run DIR/scenes/ID.json`
@@ -23,6 +24,8 @@ enum class BenchMetric {
   JointErrorOverRun,  // max over steps of the largest joint error (m)
   JointErrorAtEnd,    // the largest joint error at the end (m): for scenes that start violated
   EnergyDrift,        // |E_end - E_0| / max(|E_0|, largest kinetic energy): undamped scenes
+  EquilibriumAtEnd,   // the largest distance of a body from its exact rest position at the
+                      // end (m): a stack on contacts that sinks, slides or topples
 };
 
 const char* metricName(BenchMetric metric);

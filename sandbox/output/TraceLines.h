@@ -2,10 +2,12 @@
 // The solver trace as lines: one line per row per solver iteration, with the columns
 //   step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,
 //   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda
-// where row counts from 0 within its constraint and residual = |J v + b + gamma lambda|
-// of the row at the end of the iteration, after the whole sweep: the amount by which the
-// row's velocity equation is still unmet (0 for a row the clamp holds at a bound it is
-// pushed against), which falls as the solver converges, and exact_lambda is the direct solution of the same
+// (and, when a breakable constraint breaks, a line per row of it with phase "break",
+// TraceLineSink::constraintBroke) where row counts from 0 within its constraint and
+// residual = |J v + b + gamma lambda| of the row at the end of the iteration, after the
+// whole sweep: the amount by which the row's velocity equation is still unmet (0 for a
+// row the clamp holds at a bound it is pushed against), which falls as the solver
+// converges, and exact_lambda is the direct solution of the same
 // rows at the start of the solve (what the iterations are heading for).
 //
 // The columns have one home, forEachTraceField: the CSV file (TraceWriter) and the
@@ -78,6 +80,7 @@ class TraceLineSink : public TraceSink {
   // Throws CommandError for a constraint name the world does not have.
   TraceLineSink(const World<D>& world, const TraceFilter& filter);
   void record(const TracePoint& where, const RowIterationRecord& row) final;
+  void constraintBroke(const TracePoint& where, int constraintIndex) final;
   long lines() const { return lines_; }
   // Rows the filter lets through, per iteration.
   long rowsPerIteration() const { return selectedRows_; }
@@ -86,8 +89,11 @@ class TraceLineSink : public TraceSink {
   virtual void writeLine(const TraceLine& line) = 0;
 
  private:
+  void nameRows();
+
   const World<D>& world_;
   TraceFilter filter_;
+  std::vector<char> wanted_;  // per constraint: let through by the filter
   std::vector<std::string> constraintName_;  // per row of World::rows()
   std::vector<int> rowInConstraint_;
   std::vector<char> selected_;

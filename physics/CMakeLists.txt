@@ -14,6 +14,7 @@ add_library(tether_physics
   solvers/TreeElimination.cpp
   solvers/TutorialSolver.cpp
   solvers/XpbdSolver.cpp
+  solvers/AvbdSolver.cpp
   solvers/SolverFactory.cpp
   collision/Collide.cpp
   collision/ContactFinder.cpp

@@ -69,6 +69,9 @@ const std::map<std::string, Reader>& settingReaders() {
       {"hertz", [](auto& f, auto& v, auto& o) { o.hertz = number(f, "hertz", v); }},
       {"damping_ratio", [](auto& f, auto& v, auto& o) { o.dampingRatio = number(f, "damping_ratio", v); }},
       {"compliance", [](auto& f, auto& v, auto& o) { o.compliance = number(f, "compliance", v); }},
+      {"avbd_alpha", [](auto& f, auto& v, auto& o) { o.avbdAlpha = number(f, "avbd_alpha", v); }},
+      {"avbd_beta", [](auto& f, auto& v, auto& o) { o.avbdBeta = number(f, "avbd_beta", v); }},
+      {"avbd_gamma", [](auto& f, auto& v, auto& o) { o.avbdGamma = number(f, "avbd_gamma", v); }},
   };
   return readers;
 }

@@ -4,7 +4,7 @@
 // options with _ for - and Python types,
 //   solver (str), dt (s), iterations, substeps, beta, warm_start (bool),
 //   stabilisation (str), position_iterations, accumulate (bool), project_positions (bool), order (str), seed,
-//   relaxation, hertz, damping_ratio, compliance (m/N)
+//   relaxation, hertz, damping_ratio, compliance (m/N), avbd_alpha, avbd_beta (N/m per m), avbd_gamma
 // and, for how long a comparison runs, steps or time (s). None means "not given".
 // The values are checked where the command line's are (overriddenSettings).
 

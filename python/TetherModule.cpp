@@ -134,6 +134,9 @@ py::dict settingsDict(const PythonWorld& world) {
   settings["hertz"] = s.hertz;
   settings["damping_ratio"] = s.dampingRatio;
   settings["compliance"] = s.compliance;
+  settings["avbd_alpha"] = s.avbdAlpha;
+  settings["avbd_beta"] = s.avbdBeta;
+  settings["avbd_gamma"] = s.avbdGamma;
   return settings;
 }
 
@@ -199,6 +202,8 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     relaxation           Jacobi's omega, 0 to 2
     hertz, damping_ratio soft step's stiffness (Hz) and damping ratio
     compliance           XPBD's compliance, m/N
+    avbd_alpha, avbd_beta, avbd_gamma  AVBD's error kept per substep (0 to 1), penalty
+                         ramp (N/m per m of error) and warm start decay (0 to 1)
 
 Raises tether.SceneError (naming the file and the field) for a scene that does not load,
 ValueError for a setting out of range, TypeError for an unknown setting.)";

@@ -26,6 +26,7 @@ tether_test_suite(physics_tests
   physics/HardCasesTest.cpp
   physics/TraceTest.cpp
   physics/SolverFamilyTest.cpp
+  physics/AvbdTest.cpp
   physics/JointTest.cpp
   physics/ContactTest.cpp
   physics/NinjaRopeTest.cpp

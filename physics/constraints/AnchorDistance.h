@@ -66,6 +66,7 @@ class AnchorDistanceConstraint : public Constraint<D> {
     const AnchorSeparation<D> s = separation(bodies);
     row.C = s.length - length_;
     setPointJacobian(row, bodies, s.armA, s.armB, s.direction);
+    row.curvature = s.length > 0.0 ? 1.0 / s.length : 0.0;  // n turns as d does
   }
 
   void setLength(double length) { length_ = length; }

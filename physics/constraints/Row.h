@@ -76,6 +76,14 @@ struct Row {
   // frictionNormalOffset rows before this one (0: not a friction row).
   int frictionNormalOffset = 0;
   double friction = 0.0;
+
+  // For position-level solvers (AVBD), the curvature of C, which J alone does not give
+  // (GeometricStiffness.h): a row that acts at a point along a direction n = linearB has
+  // the point's world arm on each body (0 for an angular row), and curvature 1 / |d| when
+  // n turns with the anchors' separation d (a distance row; 0 when n is fixed).
+  Vec armA = S::zeroVec();
+  Vec armB = S::zeroVec();
+  double curvature = 0.0;
 };
 
 // The quantity every iterative solver drives to zero, J v + b + gamma lambda; the row's
@@ -157,6 +165,8 @@ void setPointJacobian(Row<D>& row, std::span<const Body<D>> bodies, const typena
                       const typename Space<D>::Vec& rB, const typename Space<D>::Vec& n) {
   using S = Space<D>;
   row.linearA = -n;
+  row.armA = rA;
+  row.armB = rB;
   row.angularA = -S::cross(rA, n);
   row.linearB = n;
   row.angularB = S::cross(rB, n);

@@ -151,6 +151,9 @@ class SceneBuilder {
       s.hertz = solver.positive("hertz").value_or(s.hertz);
       s.dampingRatio = solver.nonNegative("damping_ratio").value_or(s.dampingRatio);
       s.compliance = solver.nonNegative("compliance").value_or(s.compliance);
+      s.avbdAlpha = solver.inRange("avbd_alpha", 0.0, 1.0).value_or(s.avbdAlpha);
+      s.avbdBeta = solver.nonNegative("avbd_beta").value_or(s.avbdBeta);
+      s.avbdGamma = solver.inRange("avbd_gamma", 0.0, 1.0).value_or(s.avbdGamma);
       solver.rejectUnknownFields();
     }
     return settings;

@@ -6,8 +6,8 @@
 namespace tether {
 
 template <int D>
-void reportRow(const SolverContext<D>& context, int index, const Row<D>& row, double jvBefore, double deltaLambda,
-               bool clamped, double jvAfter) {
+RowIterationRecord rowRecord(const SolverContext<D>& context, int index, const Row<D>& row, double jvBefore,
+                             double deltaLambda, bool clamped, double jvAfter) {
   RowIterationRecord record;
   record.row = index;
   record.C = row.C;
@@ -21,7 +21,13 @@ void reportRow(const SolverContext<D>& context, int index, const Row<D>& row, do
   record.clamped = clamped;
   record.jvAfter = jvAfter;
   if (size_t(index) < context.exactLambda.size()) record.exactLambda = context.exactLambda[size_t(index)];
-  context.trace->record(context.where, record);
+  return record;
+}
+
+template <int D>
+void reportRow(const SolverContext<D>& context, int index, const Row<D>& row, double jvBefore, double deltaLambda,
+               bool clamped, double jvAfter) {
+  context.trace->record(context.where, rowRecord(context, index, row, jvBefore, deltaLambda, clamped, jvAfter));
 }
 
 }  // namespace tether

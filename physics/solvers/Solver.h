@@ -34,6 +34,9 @@ struct SolverContext {
   // The exact solution of these rows at the start of the solve, when the trace wants
   // it (empty otherwise): solvers copy it into their records.
   std::span<const double> exactLambda{};
+  // The constraints that own the rows, in row order (joints, then contacts), for a
+  // solver that builds rows again at poses of its own (AVBD).
+  std::span<const Constraint<D>* const> constraints{};
 };
 
 template <int D>

@@ -1,5 +1,6 @@
 #include "physics/solvers/SolverFactory.h"
 
+#include "physics/solvers/AvbdSolver.h"
 #include "physics/solvers/DirectSolver.h"
 #include "physics/solvers/GaussSeidelSolver.h"
 #include "physics/solvers/JacobiSolver.h"
@@ -11,7 +12,7 @@ namespace tether {
 
 const std::vector<std::string>& availableSolvers() {
   static const std::vector<std::string> names = {"gauss-seidel", "jacobi",  "soft-step", "xpbd",
-                                                 "position-projection", "direct", "tutorial"};
+                                                 "position-projection", "avbd", "direct", "tutorial"};
   return names;
 }
 
@@ -22,6 +23,7 @@ std::unique_ptr<Solver<D>> makeSolver(std::string_view name) {
   if (name == "soft-step") return std::make_unique<SoftStepSolver<D>>();
   if (name == "xpbd") return std::make_unique<XpbdSolver<D>>();
   if (name == "position-projection") return std::make_unique<PositionProjectionSolver<D>>();
+  if (name == "avbd") return std::make_unique<AvbdSolver<D>>();
   if (name == "direct") return std::make_unique<DirectSolver<D>>();
   if (name == "tutorial") return std::make_unique<TutorialSolver<D>>();
   return nullptr;

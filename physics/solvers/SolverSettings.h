@@ -74,6 +74,11 @@ struct SolverSettings {
   double hertz = 60.0;            // soft-step: stiffness of the soft constraint
   double dampingRatio = 1.0;      // soft-step: its damping ratio zeta
   double compliance = 0.0;        // xpbd: alpha, metres per newton (0: rigid)
+  // avbd (AvbdSolver.h): the fraction of the error a substep starts with that it keeps,
+  // the penalty ramp (N/m per metre of error), the warm start's decay
+  double avbdAlpha = 0.8;
+  double avbdBeta = 1e6;
+  double avbdGamma = 0.99;
 };
 
 }  // namespace tether

@@ -12,6 +12,11 @@
 //   jvAfter        J v right after the row's update (0 - b for a row that converged)
 //   exactLambda    the exact solution of the same rows at the start of the solve (the
 //                  direct solver's answer), NaN when not computed
+//   penalty        a penalty solver's stiffness k on the row (AVBD), NaN for the others
+//   force          the row's force f = clamp(k C + lambda) after the iteration (AVBD:
+//                  its lambda is -h f), NaN for the others
+//   bodyUpdate     |dq| of the row's two bodies in the iteration's primal block solves
+//                  (AVBD: the larger of the two), NaN for the others
 //
 // A solver reports rows only when a sink is attached (SolverContext::trace); without one
 // it runs its plain loop, so the trace costs nothing when nobody reads it.
@@ -33,6 +38,9 @@ struct RowIterationRecord {
   bool clamped = false;
   double jvAfter = 0.0;
   double exactLambda = std::numeric_limits<double>::quiet_NaN();
+  double penalty = std::numeric_limits<double>::quiet_NaN();
+  double force = std::numeric_limits<double>::quiet_NaN();
+  double bodyUpdate = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Where in the step a record was made. step counts from 1 (the step being taken),

@@ -273,7 +273,9 @@ void World<D>::projectPositions() {
 
 template <int D>
 SolverContext<D> World<D>::solverContext(double h) {
-  return SolverContext<D>{rows_, bodies_, settings_.solver, h};
+  SolverContext<D> context{rows_, bodies_, settings_.solver, h};
+  context.constraints = rowOwners_;
+  return context;
 }
 
 // Damping first, v *= 1 / (1 + h c) (implicit in c, so stable for any h c), then

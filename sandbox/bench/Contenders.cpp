@@ -75,6 +75,10 @@ std::vector<Effort> effortSweep(const Contender& c, bool quick) {
     return grid(quick ? std::vector<int>{1, 4} : std::vector<int>{1, 2, 4, 8, 16, 32},
                 quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}, 0);
   }
+  if (c.id == "avbd") {  // its iterations are block solves per body: about 10x a row sweep
+    return grid(quick ? std::vector<int>{2, 8, 32} : std::vector<int>{1, 2, 4, 8, 16, 32},
+                quick ? std::vector<int>{1} : std::vector<int>{1, 4}, 0);
+  }
   if (c.id == "position-projection" || c.id == "box2d") {
     auto efforts = grid(iterations, quick ? std::vector<int>{1} : std::vector<int>{1, 4}, 3);
     if (!quick) {

@@ -50,6 +50,9 @@ void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
   command.add_option("--hertz", v.hertz, "Soft step: stiffness in hertz");
   command.add_option("--damping-ratio", v.dampingRatio, "Soft step: damping ratio");
   command.add_option("--compliance", v.compliance, "XPBD compliance, metres per newton");
+  command.add_option("--avbd-alpha", v.avbdAlpha, "AVBD: fraction of the substep's starting error kept, 0 to 1");
+  command.add_option("--avbd-beta", v.avbdBeta, "AVBD: penalty ramp, N/m per metre of error");
+  command.add_option("--avbd-gamma", v.avbdGamma, "AVBD: warm start decay of lambda and penalty, 0 to 1");
 }
 
 SimulationOptions checkedSimulation(const RawSimulation& o) {

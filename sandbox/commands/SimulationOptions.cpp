@@ -55,6 +55,9 @@ void checkSimulationOptions(const SimulationOptions& o) {
   checkRange(o.hertz, "--hertz", 0.0, 1e12, true);
   checkRange(o.dampingRatio, "--damping-ratio", 0.0, 1e6);
   checkRange(o.compliance, "--compliance", 0.0, 1e12);
+  checkRange(o.avbdAlpha, "--avbd-alpha", 0.0, 1.0);
+  checkRange(o.avbdBeta, "--avbd-beta", 0.0, 1e15);
+  checkRange(o.avbdGamma, "--avbd-gamma", 0.0, 1.0);
   if (o.stabilisation && !choiceNamed(*o.stabilisation, stabilisationNames)) {
     usage("--stabilisation: expected " + listOfNames(stabilisationNames, false) + ", got '" + *o.stabilisation + "'");
   }
@@ -83,6 +86,9 @@ WorldSettings<D> overriddenSettings(const WorldSettings<D>& sceneSettings, const
   solver.hertz = o.hertz.value_or(solver.hertz);
   solver.dampingRatio = o.dampingRatio.value_or(solver.dampingRatio);
   solver.compliance = o.compliance.value_or(solver.compliance);
+  solver.avbdAlpha = o.avbdAlpha.value_or(solver.avbdAlpha);
+  solver.avbdBeta = o.avbdBeta.value_or(solver.avbdBeta);
+  solver.avbdGamma = o.avbdGamma.value_or(solver.avbdGamma);
   return s;
 }
 

@@ -30,6 +30,9 @@ struct SimulationOptions {
   std::optional<double> hertz;
   std::optional<double> dampingRatio;
   std::optional<double> compliance;
+  std::optional<double> avbdAlpha;
+  std::optional<double> avbdBeta;
+  std::optional<double> avbdGamma;
 };
 
 // Every given value within its range, named as on the command line (--iterations: ...).

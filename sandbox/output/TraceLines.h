@@ -1,11 +1,13 @@
 #pragma once
 // The solver trace as lines: one line per row per solver iteration, with the columns
 //   step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,
-//   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda
+//   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda,penalty,force,body_update
 // where row counts from 0 within its constraint and residual = |jv_after + bias|, the
 // amount by which the row's velocity equation J v + b = 0 is still unmet (for a clamped
 // row it is not meant to be met), and exact_lambda is the direct solution of the same
-// rows at the start of the solve (what the iterations are heading for).
+// rows at the start of the solve (what the iterations are heading for). penalty, force and
+// body_update are AVBD's (the row's penalty k, its force f and the larger |dq| of its two
+// bodies' block solves in the iteration; TraceSink.h), nan under the other solvers.
 //
 // The columns have one home, forEachTraceField: the CSV file (TraceWriter) and the
 // Python module's arrays both read a line through it. Filters keep big runs small: a
@@ -64,6 +66,9 @@ void forEachTraceField(const TraceLine& line, Field&& field) {
   field("phase", std::string_view(line.where.phase));
   field("residual", std::abs(r.jvAfter + r.bias));
   field("exact_lambda", r.exactLambda);
+  field("penalty", r.penalty);
+  field("force", r.force);
+  field("body_update", r.bodyUpdate);
 }
 
 // The column names, in order.

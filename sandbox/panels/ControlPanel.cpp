@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace tether::sandbox {
 
 namespace {
@@ -84,6 +87,22 @@ void drawControlPanel(ViewControls& c, const ViewStatus& status, const std::vect
   if (c.solver.type == "direct") c.solverChanged |= ImGui::Checkbox("project positions", &c.solver.projectPositions);
   c.solverChanged |= choiceCombo("order", c.solver.order, rowOrderNames);
   c.solverChanged |= choiceCombo("stabilisation", c.solver.stabilisation, stabilisationNames);
+  if (c.solver.type == "avbd") {
+    float alpha = float(c.solver.avbdAlpha), gamma = float(c.solver.avbdGamma);
+    float logBeta = float(std::log10(std::max(c.solver.avbdBeta, 1.0)));
+    if (ImGui::SliderFloat("AVBD alpha", &alpha, 0.0f, 1.0f, "%.3f")) {
+      c.solver.avbdAlpha = alpha;
+      c.solverChanged = true;
+    }
+    if (ImGui::SliderFloat("AVBD log10 beta", &logBeta, 0.0f, 10.0f, "%.1f")) {
+      c.solver.avbdBeta = std::pow(10.0, double(logBeta));
+      c.solverChanged = true;
+    }
+    if (ImGui::SliderFloat("AVBD gamma", &gamma, 0.0f, 1.0f, "%.3f")) {
+      c.solver.avbdGamma = gamma;
+      c.solverChanged = true;
+    }
+  }
 
   ImGui::Separator();
   int colourBy = int(c.draw.colourBy);

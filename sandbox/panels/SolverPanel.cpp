@@ -13,7 +13,9 @@ namespace tether::sandbox {
 namespace {
 
 enum Column { ConstraintColumn, RowColumn, CColumn, JvColumn, BiasColumn, MassColumn, DeltaColumn, LambdaColumn,
-              LowerColumn, UpperColumn, ClampedColumn, ColumnCount };
+              LowerColumn, UpperColumn, ClampedColumn, ColumnCount,
+              // AVBD's own (TraceSink.h), shown under it only
+              PenaltyColumn = ColumnCount, ForceColumn, BodyUpdateColumn, AvbdColumnCount };
 
 // The value a column sorts by, for one row.
 template <int D>
@@ -31,6 +33,9 @@ double sortValue(const World<D>& world, const SolverLab& lab, int row, int colum
     case LowerColumn: return r.lower;
     case UpperColumn: return r.upper;
     case ClampedColumn: return last && last->clamped ? 1.0 : 0.0;
+    case PenaltyColumn: return last ? last->penalty : 0.0;
+    case ForceColumn: return last ? last->force : 0.0;
+    case BodyUpdateColumn: return last ? last->bodyUpdate : 0.0;
     default: return row;
   }
 }
@@ -114,11 +119,13 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Resizable;
   const bool rowsReady = int(world.rows().size()) == lab.rowCount();
-  if (rowsReady && ImGui::BeginTable("rows", ColumnCount, flags)) {
+  const bool avbd = solver.type == "avbd";
+  const int columns = avbd ? AvbdColumnCount : ColumnCount;
+  if (rowsReady && ImGui::BeginTable("rows", columns, flags)) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    const char* headers[ColumnCount] = {"constraint", "row", "C", "J v", "bias", "eff. mass", "delta lambda",
-                                        "lambda", "lower", "upper", "clamped"};
-    for (int c = 0; c < ColumnCount; ++c) {
+    const char* headers[AvbdColumnCount] = {"constraint", "row", "C", "J v", "bias", "eff. mass", "delta lambda",
+                                            "lambda", "lower", "upper", "clamped", "penalty", "force", "body |dq|"};
+    for (int c = 0; c < columns; ++c) {
       ImGui::TableSetupColumn(headers[c], c == ConstraintColumn ? ImGuiTableColumnFlags_DefaultSort : 0);
     }
     ImGui::TableHeadersRow();
@@ -159,6 +166,11 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
         numberCell(r.upper);
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(last && last->clamped ? "yes" : "");
+        if (avbd) {
+          numberCell(last ? last->penalty : 0.0);
+          numberCell(last ? last->force : 0.0);
+          numberCell(last ? last->bodyUpdate : 0.0);
+        }
       }
     }
     ImGui::EndTable();

@@ -232,6 +232,10 @@ rod has 1 row, a ball-and-socket D), in the world's row order, with the columns 
     residual                  |jv_after + bias| (m/s; rad/s)
     exact_lambda              the direct solution of the same rows at the start of the
                               solve (N s; NaN where K is singular)
+    penalty, force            AVBD's penalty k on the row (N/m) and its force f (N; its
+                              lambda is -h f); NaN under the other solvers
+    body_update               AVBD: the larger |dq| of the row's two bodies' block solves
+                              in the iteration; NaN under the other solvers
 
 The rows are those last built: a substep builds its rows in its 'build_rows' phase, so
 until then they are the previous substep's (between steps, the last step's). Just before

@@ -75,6 +75,7 @@ const BadScene badScenes[] = {
     {"bad_order.json", "solver.order"},
     {"bad_stabilisation.json", "solver.stabilisation"},
     {"negative_compliance.json", "solver.compliance"},
+    {"avbd_alpha_out_of_range.json", "solver.avbd_alpha"},
     {"relaxation_out_of_range.json", "solver.relaxation"},
     {"misspelled_field.json", "bodies[0].inverse_mas"},
     {"zero_quaternion.json", "bodies[0].orientation"},

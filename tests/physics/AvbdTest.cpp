@@ -53,6 +53,36 @@ TEST(Avbd, ChainAtRestApproachesTheDirectSolution) {
   EXPECT_LT(gap500, 1e-3);
 }
 
+// The same in 3D (6x6 blocks, the quaternion turned by the small-rotation update), on a
+// chain of boxes on ball sockets at their corners: rows with arms, so with curvature.
+TEST(Avbd, BoxChainIn3DApproachesTheDirectSolution) {
+  auto gapAfter = [](int iterations) {
+    auto settings = settingsWith<3>({0.0, -9.81, 0.0}, 1.0 / 60.0, iterations, 0.1, false);
+    settings.solver.type = "avbd";
+    World<3> world(settings);
+    int previous = testing::addBody<3>(world, "pin", Shape<3>::point(), Eigen::Vector3d::Zero(), 0.0);
+    for (int i = 1; i <= 6; ++i) {
+      const int link = testing::addBody<3>(world, "box" + std::to_string(i), Shape<3>::box({0.1, 0.25, 0.1}),
+                                           Eigen::Vector3d(0.0, -0.5 * i + 0.25, 0.0), 1.0);
+      const Eigen::Vector3d top(0.0, 0.25, 0.0), bottom(0.0, -0.25, 0.0);
+      world.addConstraint(std::make_unique<BallSocketConstraint<3>>("pin" + std::to_string(i), previous, link,
+                                                                    i == 1 ? Eigen::Vector3d::Zero() : bottom, top));
+      previous = link;
+    }
+    LastIterationGap sink;
+    sink.last = iterations;
+    world.setTraceSink(&sink);
+    world.step();
+    EXPECT_FALSE(sink.missing);
+    EXPECT_TRUE(world.isFinite());
+    return sink.worst / sink.largest;
+  };
+  const double gap5 = gapAfter(5), gap50 = gapAfter(50), gap500 = gapAfter(500);
+  EXPECT_LT(gap50, 0.5 * gap5);
+  EXPECT_LT(gap500, 0.1 * gap50);
+  EXPECT_LT(gap500, 1e-3);
+}
+
 // Warm started over many steps, the chain settles where every rod is at its length and
 // carries the weight below it (the direct solver's answer, lambda = m g h per link below),
 // the closer the more iterations: at 10 the decay of lambda by alpha gamma per step

@@ -41,7 +41,7 @@ int addPlane(World<D>& world) {
 // A 2 kg ball dropped onto the ground comes to rest on it: at rest its contact carries
 // its weight, m g per second of impulse, and it sinks no further than the slop.
 TEST(Contact, BallRestsOnTheGroundCarryingItsWeight) {
-  for (const std::string solver : {"gauss-seidel", "soft-step", "xpbd", "direct", "position-projection"}) {
+  for (const std::string solver : {"gauss-seidel", "soft-step", "xpbd", "direct", "position-projection", "avbd"}) {
     SCOPED_TRACE(solver);
     World<3> world(contactSettings<3>(solver));
     addPlane(world);
@@ -74,7 +74,7 @@ TEST(Contact, IsMadeWhenBodiesMeetAndRemovedWhenTheyPart) {
 // A box sliding on the ground at 4 m/s with friction 0.5 (both bodies' 0.5) decelerates
 // at mu g and stops after v^2 / (2 mu g); Coulomb's law, whatever the solver.
 TEST(Contact, SlidingBoxDeceleratesAtMuG) {
-  for (const std::string solver : {"gauss-seidel", "soft-step", "direct"}) {
+  for (const std::string solver : {"gauss-seidel", "soft-step", "direct", "avbd"}) {
     SCOPED_TRACE(solver);
     World<3> world(contactSettings<3>(solver));
     const int ground = addPlane(world);

@@ -193,7 +193,7 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     substeps             substeps per step
     beta                 Baumgarte factor, 0 to 1
     warm_start           True or False
-    stabilisation        'baumgarte', 'none' or 'position'
+    stabilisation        'baumgarte', 'none', 'position' or 'split'
     position_iterations  position projection's iterations
     accumulate           clamp the accumulated impulse (True) or each increment
     project_positions    direct: Newton steps onto C(x) = 0 after the positions move
@@ -228,8 +228,8 @@ rod has 1 row, a ball-and-socket D), in the world's row order, with the columns 
     lambda, lower, upper      the accumulated impulse after it and its bounds (N s; N m s)
     clamped                   whether the bounds changed it (bool)
     jv_after                  J v right after the row's update (m/s; rad/s)
-    phase                     'velocity' iterations, or soft step's 'relax' ones
-    residual                  |jv_after + bias| (m/s; rad/s)
+    phase                     'velocity' iterations, split impulse's 'split' ones, or soft step's 'relax' ones
+    residual                  |J v + b + gamma lambda| after the whole sweep (m/s; rad/s)
     exact_lambda              the direct solution of the same rows at the start of the
                               solve (N s; NaN where K is singular)
     penalty, force            AVBD's penalty k on the row (N/m) and its force f (N; its

@@ -37,6 +37,7 @@ tether_test_suite(physics_tests
   physics/FinalStatesTest.cpp
   physics/DirectSolverTest.cpp
   physics/RowColouringTest.cpp
+  physics/StabilityTest.cpp
 )
 target_compile_definitions(physics_tests PRIVATE TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -61,8 +62,9 @@ add_dependencies(cli_tests sandbox)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 # The sandbox's parts without a window: what its writers make of a world (trace, state).
-add_executable(sandbox_tests sandbox/GrabOutputTest.cpp)
+add_executable(sandbox_tests sandbox/GrabOutputTest.cpp sandbox/SolverBoundsTest.cpp)
 target_include_directories(sandbox_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(sandbox_tests PRIVATE TETHER_ASSET_DIR="${TETHER_ASSET_DIR}" TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(sandbox_tests PRIVATE tether_sandbox GTest::gtest_main tether_warnings)
 gtest_discover_tests(sandbox_tests DISCOVERY_TIMEOUT 60)
 

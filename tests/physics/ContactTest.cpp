@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "physics/world/Measures.h"
 #include "tests/support/SceneFiles.h"
@@ -110,12 +112,84 @@ TEST(Contact, ElasticHeadOnCollisionExchangesVelocities) {
   EXPECT_NEAR(world.bodies()[size_t(b)].linearVelocity.x(), 3.0, 1e-9);
 }
 
+// Five equal balls touching in a row, no gravity, no strings, restitution 1; the end one
+// struck at 2 m/s (from the left, then from the right, the other order of the
+// contacts): each collision between two equal balls exchanges their velocities, so the
+// ball at the far end leaves at 2 m/s and the others stop, momentum m v and energy
+// m v^2 / 2 kept (to round-off), under every solver. (Solved all at once the struck ball
+// would bounce back at -3/5 v and the four leave at 2/5 v.)
+TEST(Contact, TouchingRowPassesTheImpulseToTheFarBall) {
+  for (const std::string solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct"}) {
+    for (const double direction : {1.0, -1.0}) {
+      SCOPED_TRACE(solver + (direction > 0 ? " from the left" : " from the right"));
+      auto settings = contactSettings<2>(solver, 10, 1);
+      settings.gravity = V2::Zero();
+      World<2> world(settings);
+      std::vector<int> balls;
+      for (int i = 0; i < 5; ++i) balls.push_back(testing::addBody<2>(world, "ball" + std::to_string(i), Shape<2>::sphere(0.1), V2(0.2 * i, 0), 1.0));
+      for (int i : balls) world.bodies()[size_t(i)].restitution = 1.0;
+      const int struck = direction > 0 ? balls.front() : balls.back(), far = direction > 0 ? balls.back() : balls.front();
+      world.bodies()[size_t(struck)].linearVelocity = V2(2.0 * direction, 0);
+      for (int step = 0; step < 3; ++step) world.step();
+      double momentum = 0.0, energy = 0.0;
+      for (int i : balls) {
+        const V2 v = world.bodies()[size_t(i)].linearVelocity;
+        momentum += v.x();
+        energy += 0.5 * v.squaredNorm();
+        if (i != far) {
+          EXPECT_NEAR(v.norm(), 0.0, 1e-9) << "ball " << i;
+        }
+      }
+      EXPECT_NEAR(world.bodies()[size_t(far)].linearVelocity.x(), 2.0 * direction, 1e-9);
+      EXPECT_NEAR(momentum, 2.0 * direction, 1e-12);
+      EXPECT_NEAR(energy, 2.0, 1e-12);
+    }
+  }
+}
+
+// A ball dropped from 1 m onto the ground, restitution 0.8 (the ground's 0): Newton's law
+// of restitution, under every solver. In the substep it would touch the ground in it
+// leaves at e times the speed it closes at (the speed it had plus that substep's g h),
+// from where the substep starts (up to v h = 18 mm above the ground), and rises to e^2 of
+// the height it fell (to the integrator's O(v h)).
+TEST(Contact, DroppedBallBouncesAtETimesItsSpeed) {
+  for (const std::string solver : {"gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct"}) {
+    SCOPED_TRACE(solver);
+    World<3> world(contactSettings<3>(solver, 10, 4));
+    addPlane(world);
+    const int ball = testing::addBody<3>(world, "ball", Shape<3>::sphere(0.1), V3(0, 1.1, 0), 1.0);
+    world.bodies()[size_t(ball)].restitution = 0.8;
+    const double h = world.settings().dt / 4.0;
+    double lowest = 1.1, highest = 0.0, closing = 0.0, leaving = 0.0;
+    for (int substep = 0; substep < 120 * 4; ++substep) {  // it lands at 0.45 s, is up again at 1.17 s
+      const double before = world.bodies()[size_t(ball)].linearVelocity.y();
+      world.advanceSubstep();
+      const Body<3>& b = world.bodies()[size_t(ball)];
+      if (leaving == 0.0 && b.linearVelocity.y() > 0.0) {
+        closing = -before + 9.81 * h;
+        leaving = b.linearVelocity.y();
+      }
+      if (leaving == 0.0) lowest = b.position.y();
+      else highest = std::max(highest, b.position.y());
+    }
+    ASSERT_GT(leaving, 0.0);
+    std::printf("dropped ball, %-20s closes at %.4f m/s, leaves at %.4f m/s; fell %.4f m, rose %.4f m\n", solver.c_str(),
+                closing, leaving, 1.1 - lowest, highest - lowest);
+    EXPECT_NEAR(closing, std::sqrt(2.0 * 9.81 * 1.0), 0.05);  // 4.43 m/s
+    EXPECT_NEAR(leaving, 0.8 * closing, 1e-9);
+    EXPECT_GT(lowest, 0.1);  // the collision came before it touched the ground
+    EXPECT_NEAR(highest - lowest, 0.8 * 0.8 * (1.1 - lowest), 0.02);
+  }
+}
+
 // Newton's cradle: the first ball, let go from 30 degrees, hits the row; the last ball
-// leaves with at least 90 % of the speed the first had when it struck. Measured for
-// every solver at the scene's 8 substeps, and at fewer substeps, where it fails: each
-// collision must be between two balls, so a ball must move less than the 5 mm gap in
-// a substep (1.58 m/s x 2 ms = 3.3 mm at 8 substeps; at 4, 6.6 mm, and two contacts
-// share one substep: sequential impulses then spread the momentum over the row).
+// leaves with at least 90 % of the speed the first had when it struck (equal balls,
+// e = 1: each collision between two exchanges their velocities). Measured for every
+// solver at the scene's 8 substeps, and at fewer substeps: a ball moving more than the
+// 5 mm gap in a substep (1.58 m/s x 2 ms = 3.3 mm at 8 substeps; at 4, 6.6 mm) closes
+// two contacts in one substep; solved together they spread the momentum over the row
+// (last/first 0.72 at 4 substeps, 0.68 at 2, before the collision pass), resolved one
+// at a time by the collision pass (CollisionPass.h) they stay collisions between two.
 double cradleSpeedRatio(const std::string& solver, int substeps) {
   Scene scene = testing::loadBuiltinScene("newtons_cradle");
   auto& world = std::get<World<3>>(scene.world);
@@ -144,12 +218,88 @@ TEST(Contact, NewtonsCradlePassesMomentumDownTheRow) {
   }
 }
 
-TEST(Contact, NewtonsCradleNeedsASubstepShorterThanTheGap) {
-  for (int substeps : {2, 4, 8, 16}) {
+TEST(Contact, NewtonsCradleNeedsNoSubstepShorterThanTheGap) {
+  for (int substeps : {1, 2, 4, 8, 16}) {
     const double ratio = cradleSpeedRatio("gauss-seidel", substeps);
     std::printf("cradle, gauss-seidel, %2d substeps: last/first %.3f\n", substeps, ratio);
-    if (substeps <= 4) EXPECT_LT(ratio, 0.8);
-    else EXPECT_GE(ratio, 0.95);
+    EXPECT_GE(ratio, 0.95) << substeps << " substeps";
+  }
+}
+
+// Newton's cradle as one is built: five equal balls exactly touching, restitution 1, on
+// V strings (1 m long, anchors 0.3 m either side: the balls hang L = sqrt(1 - 0.3^2) m
+// below the bar), the first let go from 30 degrees, dt 1/240, one substep. A contact
+// solve of all four contacts at once parts the first pair and keeps the others shut: the
+// first ball bounces back at -3/5 v, the other four leave at 2/5 v (the last rises to
+// 16 % of the release height). In the cradle the impulse passes from ball to ball, each
+// collision between two equal balls exchanging their velocities (momentum and energy
+// kept): the last ball leaves at the first's speed and rises to the release height
+// L (1 - cos 30 deg), the middle balls stay where they hang; then the last swings back,
+// and the impulse passes the other way, up to the first.
+struct TouchingCradle {
+  double lastRise = 0.0;    // the last ball's highest point above where it hangs, first swing
+  double firstRise = 0.0;   // the first ball's, after the last has swung back
+  double middleSwing = 0.0; // the farthest the middle balls move from where they hang
+  double speedRatio = 0.0;  // the last ball's speed as it leaves over the first's as it strikes
+};
+
+TouchingCradle runTouchingCradle(const std::string& solver) {
+  Scene scene = testing::loadBuiltinScene("newtons_cradle_touching");
+  auto& world = std::get<World<3>>(scene.world);
+  if (!solver.empty()) {
+    auto settings = world.settings();
+    settings.solver.type = solver;
+    world.setSettings(settings);
+  }
+  const double hangs = world.bodies()[size_t(world.findBody("ball2"))].position.y();
+  std::vector<V3> rest;
+  for (const char* name : {"ball1", "ball2", "ball3", "ball4", "ball5"}) {
+    rest.push_back(world.bodies()[size_t(world.findBody(name))].position);
+  }
+  const int first = world.findBody("ball1"), last = world.findBody("ball5");
+  TouchingCradle result;
+  double strike = 0.0;
+  const int steps = int(std::lround(2.3 / world.settings().dt));  // a period is 1.96 s
+  for (int step = 0; step < steps; ++step) {
+    const double before = world.bodies()[size_t(first)].linearVelocity.norm();
+    world.step();
+    const double t = world.time();
+    const Body<3>& a = world.bodies()[size_t(first)];
+    const Body<3>& z = world.bodies()[size_t(last)];
+    if (strike == 0.0 && a.linearVelocity.norm() < 0.5 * before) strike = before;
+    if (t < 1.3) {  // the last ball's swing out: it is back at about 1.47 s
+      result.lastRise = std::max(result.lastRise, z.position.y() - hangs);
+      result.speedRatio = std::max(result.speedRatio, z.linearVelocity.norm());
+    } else {
+      result.firstRise = std::max(result.firstRise, a.position.y() - hangs);
+    }
+    for (int i = 1; i <= 3; ++i) {
+      const V3& p = world.bodies()[size_t(world.findBody("ball" + std::to_string(i + 1)))].position;
+      result.middleSwing = std::max(result.middleSwing, (p - rest[size_t(i)]).norm());
+    }
+  }
+  EXPECT_GT(strike, 1.5);  // sqrt(2 g L (1 - cos 30 deg)) = 1.58 m/s
+  result.speedRatio /= strike;
+  return result;
+}
+
+TEST(Contact, TouchingCradlePassesTheImpulseFromBallToBall) {
+  const double L = std::sqrt(1.0 - 0.3 * 0.3);
+  const double release = L * (1.0 - std::cos(30.0 * 3.14159265358979323846 / 180.0));  // 0.128 m
+  // "": the scene as shipped (Gauss-Seidel, 10 iterations); before the collision pass,
+  // under every solver: the last ball 16 %, the middle ones 20 cm.
+  for (const std::string solver : {"", "gauss-seidel", "jacobi", "soft-step", "xpbd", "position-projection", "direct"}) {
+    SCOPED_TRACE(solver);
+    const TouchingCradle run = runTouchingCradle(solver);
+    std::printf("touching cradle, %-20s last rises %.1f %%, first %.1f %% of the release height, middle balls %.1f mm, "
+                "last/first speed %.3f\n",
+                solver.c_str(), 100.0 * run.lastRise / release, 100.0 * run.firstRise / release, 1000.0 * run.middleSwing,
+                run.speedRatio);
+    EXPECT_GT(run.lastRise, 0.81 * release);
+    EXPECT_LT(run.lastRise, 1.01 * release);  // no energy from nowhere
+    EXPECT_GT(run.firstRise, 0.81 * release);
+    EXPECT_LT(run.middleSwing, 0.02);
+    EXPECT_GT(run.speedRatio, 0.98);
   }
 }
 

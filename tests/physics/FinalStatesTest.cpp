@@ -1,8 +1,11 @@
 // Every built-in scene under every solver (and a few settings that take other paths
 // through the solver code) run for a fixed number of steps; the final state's bits are
-// compared with the ones recorded before the solver code was restructured
-// (tests/data/final_states.txt). A restructuring that does not change the math must give
-// the same bits; a run whose math changed on purpose is listed below with the reason.
+// compared with the recorded ones (tests/data/final_states.txt: recorded before issue 12
+// restructured the solver code, and again after issue 13 changed the math on purpose:
+// soft step relaxing at the current poses, the direct solver's projection without bias,
+// the collision pass of bouncing contacts). A restructuring that does not change the
+// math must give the same bits; a run whose math changed on purpose is listed below with
+// the reason, or the file is recorded again.
 //
 // To record the file again (only when the math changed on purpose, and say so in the
 // commit): TETHER_RECORD_FINAL_STATES=tests/data/final_states.txt build/tests/physics_tests
@@ -112,13 +115,10 @@ std::string hex(std::uint64_t value) {
   return text.str();
 }
 
-// Runs whose math changed on purpose since the file was recorded, and why.
+// Runs whose math changed on purpose since the file was recorded, and why: by run
+// ("scene solver variant"), by solver and variant, or by scene.
 const std::map<std::string, std::string>& changedOnPurpose() {
   static const std::map<std::string, std::string> changed = {
-      // Issue 12: K factored along the tree (another elimination order, other round-off)
-      // and Newton steps projecting the positions after every substep.
-      {"direct default", "tree elimination and position projection"},
-      {"direct substeps-4", "tree elimination and position projection"},
       // Not a change of the math: clamping each increment, the cradle diverges (its state
       // is not finite from step 51 on), and which NaN bits a non-finite state holds
       // depends on how the compiler ordered the operands of an addition (inlining
@@ -148,7 +148,10 @@ TEST(FinalStates, EveryRunIsBitIdenticalToTheRecordedOne) {
   for (const RunSpec& run : allRuns()) {
     const auto found = recorded.find(run.key());
     if (found == recorded.end()) continue;  // a scene or solver newer than the file
-    if (changedOnPurpose().count(run.key()) || changedOnPurpose().count(run.solver + " " + run.variant)) continue;
+    if (changedOnPurpose().count(run.key()) || changedOnPurpose().count(run.solver + " " + run.variant) ||
+        changedOnPurpose().count(run.scene)) {
+      continue;
+    }
     EXPECT_EQ(hex(runDigest(run)), found->second) << run.key();
     ++compared;
   }

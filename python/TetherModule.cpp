@@ -134,6 +134,9 @@ py::dict settingsDict(const PythonWorld& world) {
   settings["hertz"] = s.hertz;
   settings["damping_ratio"] = s.dampingRatio;
   settings["compliance"] = s.compliance;
+  settings["avbd_alpha"] = s.avbdAlpha;
+  settings["avbd_beta"] = s.avbdBeta;
+  settings["avbd_gamma"] = s.avbdGamma;
   return settings;
 }
 
@@ -199,6 +202,8 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     relaxation           Jacobi's omega, 0 to 2
     hertz, damping_ratio soft step's stiffness (Hz) and damping ratio
     compliance           XPBD's compliance, m/N
+    avbd_alpha, avbd_beta, avbd_gamma  AVBD's error kept per substep (0 to 1), penalty
+                         ramp (N/m per m of error) and warm start decay (0 to 1)
 
 Raises tether.SceneError (naming the file and the field) for a scene that does not load,
 ValueError for a setting out of range, TypeError for an unknown setting.)";
@@ -227,6 +232,10 @@ rod has 1 row, a ball-and-socket D), in the world's row order, with the columns 
     residual                  |J v + b + gamma lambda| after the whole sweep (m/s; rad/s)
     exact_lambda              the direct solution of the same rows at the start of the
                               solve (N s; NaN where K is singular)
+    penalty, force            AVBD's penalty k on the row (N/m) and its force f (N; its
+                              lambda is -h f); NaN under the other solvers
+    body_update               AVBD: the larger |dq| of the row's two bodies' block solves
+                              in the iteration; NaN under the other solvers
 
 The rows are those last built: a substep builds its rows in its 'build_rows' phase, so
 until then they are the previous substep's (between steps, the last step's). Just before

@@ -1,14 +1,16 @@
 #pragma once
 // The solver trace as lines: one line per row per solver iteration, with the columns
 //   step,substep,iteration,constraint,row,C,jv_before,bias,effective_mass,delta_lambda,
-//   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda
+//   lambda,lower,upper,clamped,jv_after,phase,residual,exact_lambda,penalty,force,body_update
 // (and, when a breakable constraint breaks, a line per row of it with phase "break",
 // TraceLineSink::constraintBroke) where row counts from 0 within its constraint and
 // residual = |J v + b + gamma lambda| of the row at the end of the iteration, after the
 // whole sweep: the amount by which the row's velocity equation is still unmet (0 for a
 // row the clamp holds at a bound it is pushed against), which falls as the solver
-// converges, and exact_lambda is the direct solution of the same
-// rows at the start of the solve (what the iterations are heading for).
+// converges, and exact_lambda is the direct solution of the same rows at the start of
+// the solve (what the iterations are heading for). penalty, force and body_update are
+// AVBD's (the row's penalty k, its force f and the larger |dq| of its two bodies' block
+// solves in the iteration; TraceSink.h), nan under the other solvers.
 //
 // The columns have one home, forEachTraceField: the CSV file (TraceWriter) and the
 // Python module's arrays both read a line through it. Filters keep big runs small: a
@@ -67,6 +69,9 @@ void forEachTraceField(const TraceLine& line, Field&& field) {
   field("phase", std::string_view(line.where.phase));
   field("residual", r.residual);
   field("exact_lambda", r.exactLambda);
+  field("penalty", r.penalty);
+  field("force", r.force);
+  field("body_update", r.bodyUpdate);
 }
 
 // The column names, in order.

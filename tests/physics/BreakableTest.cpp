@@ -23,9 +23,13 @@ constexpr double g = 9.81;
 constexpr double bobMass = 2.0;
 
 // A 2 kg point bob at rest 1 m below a static pin on a rod that breaks above breakForce.
+// AVBD's force is its dual variable, rebuilt each step from a decayed warm start (alpha
+// gamma = 0.79): at 10 iterations it is 2 % under the load in the first step and over
+// it in the next, so it takes 100 iterations to report the load to 1 %.
 std::string hangingBob(const std::string& solver, double breakForce) {
+  const std::string iterations = solver == "avbd" ? "100" : "10";
   return R"({ "name": "breakable bob", "dimension": 2, "gravity": [0, -9.81], "dt": 0.016666666666666666,
-    "solver": { "type": ")" + solver + R"(", "iterations": 10, "substeps": 2 },
+    "solver": { "type": ")" + solver + R"(", "iterations": )" + iterations + R"(, "substeps": 2 },
     "bodies": [
       { "name": "pin", "shape": { "type": "point" }, "position": [0, 0], "static": true },
       { "name": "bob", "shape": { "type": "point" }, "position": [0, -1], "mass": 2 } ],

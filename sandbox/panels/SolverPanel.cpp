@@ -83,9 +83,9 @@ void drawSolverPanel(const World<D>& world, const SolverLab& lab, SolverPanelSta
   std::transform(residual.begin(), residual.end(), logResidual.begin(),
                  [](float r) { return std::log10(std::max(r, 1e-12f)); });
   const float plotWidth = ImGui::GetContentRegionAvail().x / 3.0f - 6.0f;
-  char residualTitle[128] = "max residual |J v + b| after the sweep (log)";
+  char residualTitle[128] = "max residual (log)";
   if (!residual.empty()) {
-    std::snprintf(residualTitle, sizeof residualTitle, "max residual |J v + b| after the sweep (log): %.3g .. %.3g", double(residual.front()),
+    std::snprintf(residualTitle, sizeof residualTitle, "max residual (log): %.3g .. %.3g", double(residual.front()),
                   double(residual.back()));
   }
   ImGui::PlotLines("##residual", logResidual.data(), int(logResidual.size()), 0, residualTitle, FLT_MAX, FLT_MAX,

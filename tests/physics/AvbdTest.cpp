@@ -31,6 +31,16 @@ struct LastIterationGap final : TraceSink {
   bool missing = false;
 };
 
+// The gap to the direct solution (relative) after 5, 50 and 500 iterations: it falls,
+// tenfold from 50 to 500, to below 1e-3.
+template <class GapAfter>
+void expectGapFallsWithIterations(GapAfter gapAfter) {
+  const double gap5 = gapAfter(5), gap50 = gapAfter(50), gap500 = gapAfter(500);
+  EXPECT_LT(gap50, 0.5 * gap5);
+  EXPECT_LT(gap500, 0.1 * gap50);
+  EXPECT_LT(gap500, 1e-3);
+}
+
 // A chain hanging at rest, one step from rest without warm start: AVBD's lambda (-h f)
 // approaches the direct solver's answer for the same rows (the weight below each rod,
 // times h) as the iterations grow.
@@ -47,10 +57,7 @@ TEST(Avbd, ChainAtRestApproachesTheDirectSolution) {
     EXPECT_NEAR(sink.largest, 10 * 9.81 / 60.0, 1e-9);  // the top rod carries all ten links
     return sink.worst / sink.largest;
   };
-  const double gap5 = gapAfter(5), gap50 = gapAfter(50), gap500 = gapAfter(500);
-  EXPECT_LT(gap50, 0.5 * gap5);
-  EXPECT_LT(gap500, 0.1 * gap50);
-  EXPECT_LT(gap500, 1e-3);
+  expectGapFallsWithIterations(gapAfter);
 }
 
 // The same in 3D (6x6 blocks, the quaternion turned by the small-rotation update), on a
@@ -77,10 +84,7 @@ TEST(Avbd, BoxChainIn3DApproachesTheDirectSolution) {
     EXPECT_TRUE(world.isFinite());
     return sink.worst / sink.largest;
   };
-  const double gap5 = gapAfter(5), gap50 = gapAfter(50), gap500 = gapAfter(500);
-  EXPECT_LT(gap50, 0.5 * gap5);
-  EXPECT_LT(gap500, 0.1 * gap50);
-  EXPECT_LT(gap500, 1e-3);
+  expectGapFallsWithIterations(gapAfter);
 }
 
 // Warm started over many steps, the chain settles where every rod is at its length and

@@ -193,7 +193,7 @@ TEST(Avbd, LumpedHessianMatchesAFiniteDifferenceOfTheJacobian) {
   // H column k = (J(q + eps e_k) - J(q - eps e_k)) / (2 eps), on body B.
   const double eps = 1e-6;
   for (int k = 0; k < 3; ++k) {
-    BodyVector<2> plus, minus;
+    BodyVector<2> plus = BodyVector<2>::Zero(), minus = BodyVector<2>::Zero();
     for (int sign : {1, -1}) {
       std::vector<Body<2>> moved = bodies;
       Body<2>& body = moved[size_t(b)];

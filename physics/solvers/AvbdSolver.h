@@ -58,6 +58,9 @@ class AvbdSolver final : public Solver<D> {
   void iterate(SolverContext<D>& context) override;
   // The poses are AVBD's own: no position iterations after it.
   int positionIterations(const SolverSettings&) const override { return 0; }
+  // No split impulse either: its C* (alpha) is its stabilisation, and its rows are rebuilt
+  // from the constraints at its own poses.
+  int splitImpulseIterations(const SolverSettings&) const override { return 0; }
 
   // The penalty of every row, kept from substep to substep.
   void saveState(std::vector<double>& out) const override;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "physics/constraints/DistanceConstraint.h"
+#include "physics/solvers/SolverFactory.h"
 #include "physics/world/Measures.h"
 #include "tests/support/SceneFiles.h"
 #include "tests/support/TestWorlds.h"
@@ -167,6 +168,21 @@ TEST(Stability, DirectSolverNeverMakesTheTutorialBridgeWorseThanItStarts) {
     ASSERT_LE(constraintErrors(world).max, initial * (1 + 1e-8)) << "step " << i + 1;
   }
   EXPECT_LT(constraintErrors(world).max, 1e-9);
+}
+
+// Split impulse under every solver: the ones with a stabilisation of their own (soft
+// step, XPBD, AVBD, the tutorial's) run no split pass; with or without one, every solver
+// holds a 10-link chain (C = 0 is the reference) within 10 cm over 2 s.
+TEST(Stability, EverySolverRunsWithSplitImpulse) {
+  for (const std::string& solver : availableSolvers()) {
+    auto settings = testing::settingsWith<2>({0.0, -9.81}, 1.0 / 60.0, 10);
+    settings.solver.type = solver;
+    settings.solver.stabilisation = Stabilisation::Split;
+    World<2> world = testing::hangingChain<2>(10, 0.5, 1.0, settings);
+    for (int i = 0; i < 120; ++i) world.step();
+    ASSERT_TRUE(world.isFinite()) << solver;
+    EXPECT_LT(constraintErrors(world).max, 0.1) << solver;
+  }
 }
 
 }  // namespace

@@ -21,4 +21,7 @@ run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}
   -DTETHER_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON
   -DTETHER_WERROR=${WERROR})
 run_step(${CMAKE_COMMAND} --build ${BINARY_DIR} -j 2)
-run_step(${CMAKE_CTEST_COMMAND} --test-dir ${BINARY_DIR} --output-on-failure -j 2)
+# Without SolverBounds (every built-in scene under every solver over its whole run: 80 s
+# under ASan, the longest test here): FinalStates runs every scene under every solver too,
+# 300 steps, and SolverBounds itself runs in the ordinary build.
+run_step(${CMAKE_CTEST_COMMAND} --test-dir ${BINARY_DIR} --output-on-failure -j 2 -E "^SolverBounds[.]")

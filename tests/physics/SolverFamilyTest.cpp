@@ -143,25 +143,8 @@ TEST(Tutorial, MatchesAHandComputationOfTheTutorialsFormulas) {
   }
 }
 
-// Every solver runs every built-in scene for 3 s without a NaN.
-TEST(SolverFamily, EverySolverRunsEveryBuiltinSceneFinite) {
-  for (const std::string& solver : availableSolvers()) {
-    for (const std::string& id : testing::builtinSceneIds()) {
-      Scene scene = testing::loadBuiltinScene(id);
-      std::visit(
-          [&](auto& world) {
-            auto settings = world.settings();
-            settings.solver.type = solver;
-            world.setSettings(settings);
-            const long steps = std::lround(3.0 / settings.dt);
-            for (long i = 0; i < steps && world.isFinite(); ++i) world.step();
-            EXPECT_TRUE(world.isFinite()) << solver << " on " << id;
-          },
-          scene.world);
-    }
-  }
-}
-
+// (Every solver on every built-in scene: SolverBounds.* in sandbox_tests holds each to
+// the README table's max |C| and rms |C|, which includes never diverging.)
 
 // HARD_CASES 6: the long chain and the ball and chain at dt = 1/30 with 2 iterations;
 // and 10: a grid of bodies joined by point joints to their neighbours, a few pinned.

@@ -113,6 +113,19 @@ void limitFriction(std::span<RowType> rows, size_t i) {
   row.upper = limit;
 }
 
+// One body's share of K_ij = J_i M^-1 J_j^T: row i's Jacobian block on the body (its A or
+// its B side) times row j's M^-1 J^T block on the same body. K_ij sums this over the
+// moving bodies the two rows share (ConstraintMatrix.h; a joint's block, RowBlocks.h).
+template <int D>
+double rowCoupling(const Row<D>& i, bool iOnA, const Row<D>& j, bool jOnA) {
+  using S = Space<D>;
+  const auto& linear = iOnA ? i.linearA : i.linearB;
+  const auto& angular = iOnA ? i.angularA : i.angularB;
+  const auto& velocity = jOnA ? j.velocityPerImpulseA : j.velocityPerImpulseB;
+  const auto& angularVelocity = jOnA ? j.angularVelocityPerImpulseA : j.angularVelocityPerImpulseB;
+  return linear.dot(velocity) + S::dot(angular, angularVelocity);
+}
+
 // J v for the velocities of the row's two bodies a and b.
 template <class RowType, class Velocities>
 double jacobianTimesVelocity(const RowType& row, const Velocities& a, const Velocities& b) {

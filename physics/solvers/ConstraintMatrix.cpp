@@ -6,22 +6,6 @@
 
 namespace tether {
 
-namespace {
-
-// J_i,b M_b^-1 J_j,b^T: row i's Jacobian block on body b (its A or its B side) times
-// row j's M^-1 J^T block on the same body.
-template <int D>
-double coupling(const Row<D>& i, bool iOnA, const Row<D>& j, bool jOnA) {
-  using S = Space<D>;
-  const auto& linear = iOnA ? i.linearA : i.linearB;
-  const auto& angular = iOnA ? i.angularA : i.angularB;
-  const auto& velocity = jOnA ? j.velocityPerImpulseA : j.velocityPerImpulseB;
-  const auto& angularVelocity = jOnA ? j.angularVelocityPerImpulseA : j.angularVelocityPerImpulseB;
-  return linear.dot(velocity) + S::dot(angular, angularVelocity);
-}
-
-}  // namespace
-
 template <int D>
 bool ConstraintMatrix<D>::updatePattern(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
   const size_t n = rows.size();
@@ -92,7 +76,7 @@ bool ConstraintMatrix<D>::updatePattern(std::span<const Row<D>> rows, std::span<
 template <int D>
 void ConstraintMatrix<D>::assemble(std::span<const Row<D>> rows) {
   std::fill(values_.begin(), values_.end(), 0.0);
-  for (const Coupling& c : couplings_) values_[size_t(c.entry)] += coupling(rows[size_t(c.i)], c.iOnA, rows[size_t(c.j)], c.jOnA);
+  for (const Coupling& c : couplings_) values_[size_t(c.entry)] += rowCoupling<D>(rows[size_t(c.i)], c.iOnA, rows[size_t(c.j)], c.jOnA);
   // A soft row (spring): J v + b + gamma lambda = 0 puts gamma on K's diagonal.
   // Friction rows get a touch of it too (1e-6 of their own K): two contact points of the
   // same pair of bodies have friction rows with the same J, a K with no unique answer,

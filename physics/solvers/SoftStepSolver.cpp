@@ -37,28 +37,69 @@ void SoftStepSolver<D>::prepare(SolverContext<D>& context) {
       impulseScale_[i] = a3;
     }
   }
+  blocks_.build(context.rows, context.constraints);
 }
 
 template <int D>
 template <bool UseBias>
 void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
-  const std::span<Body<D>> bodies = context.bodies;
   const bool accumulate = context.settings.accumulate;
-  for (size_t i = 0; i < context.rows.size(); ++i) {
-    const Row<D>& row = context.rows[i];
-    const double jv = jacobianTimesVelocity<D>(row, bodies);
-    double delta;
-    if constexpr (UseBias) {
-      delta = -row.effectiveMass * massScale_[i] * rowVelocityError(row, jv) - impulseScale_[i] * row.lambda;
-    } else if (slack_[i] || row.keepsBias) {
-      // Relax keeps the targets that are not position corrections: a slack rope may not
-      // pull its bodies past slack, a motor keeps its speed, a spring its force, a
-      // bouncing contact its bounce.
-      delta = -row.effectiveMass * rowVelocityError(row, jv);
+  for (const RowBlock& block : blocks_.blocks()) {
+    if (block.count == 1) {
+      solveRow<UseBias>(context, size_t(block.first), accumulate);
     } else {
-      delta = -row.effectiveMass * (jv - row.rate);  // rigid and unbiased (a moving target still moves)
+      solveBlock<UseBias>(context, block, accumulate);
     }
-    updateRow(context, i, jv, delta, accumulate);
+  }
+}
+
+template <int D>
+template <bool UseBias>
+void SoftStepSolver<D>::solveRow(SolverContext<D>& context, size_t i, bool accumulate) {
+  const Row<D>& row = context.rows[i];
+  const double jv = jacobianTimesVelocity<D>(row, context.bodies);
+  double delta;
+  if constexpr (UseBias) {
+    delta = -row.effectiveMass * massScale_[i] * rowVelocityError(row, jv) - impulseScale_[i] * row.lambda;
+  } else if (slack_[i] || row.keepsBias) {
+    // Relax keeps the targets that are not position corrections: a slack rope may not
+    // pull its bodies past slack, a motor keeps its speed, a spring its force, a
+    // bouncing contact its bounce.
+    delta = -row.effectiveMass * rowVelocityError(row, jv);
+  } else {
+    delta = -row.effectiveMass * (jv - row.rate);  // rigid and unbiased (a moving target still moves)
+  }
+  updateRow(context, i, jv, delta, accumulate);
+}
+
+// A joint's rows at once: r = J v + b (relax: J v - rate), x = K^-1 r, and each row's
+// delta lambda_k = -mass scale x_k - impulse scale lambda_k (relax: -x_k).
+template <int D>
+template <bool UseBias>
+void SoftStepSolver<D>::solveBlock(SolverContext<D>& context, const RowBlock& block, bool accumulate) {
+  constexpr int maxRows = RowBlocks<D>::maxRows;
+  const std::span<const Body<D>> bodies = context.bodies;
+  const int n = block.count;
+  const double* inverse = blocks_.inverse(block);
+  double jv[maxRows], error[maxRows];
+  for (int k = 0; k < n; ++k) {
+    const Row<D>& row = context.rows[size_t(block.first + k)];
+    jv[k] = jacobianTimesVelocity<D>(row, bodies);
+    error[k] = UseBias ? jv[k] + row.bias : jv[k] - row.rate;
+  }
+  ClampedLambda next[maxRows];
+  for (int k = 0; k < n; ++k) {
+    const size_t i = size_t(block.first + k);
+    double x = 0.0;
+    for (int l = 0; l < n; ++l) x += inverse[k * n + l] * error[l];
+    const double delta = UseBias ? -massScale_[i] * x - impulseScale_[i] * context.rows[i].lambda : -x;
+    next[k] = clampAndApply(context.rows, i, delta, accumulate, context.bodies);
+  }
+  if (context.trace) {
+    for (int k = 0; k < n; ++k) {
+      const Row<D>& row = context.rows[size_t(block.first + k)];
+      reportRow(context, block.first + k, row, jv[k], next[k].applied, next[k].clamped, jacobianTimesVelocity<D>(row, bodies));
+    }
   }
 }
 

@@ -15,9 +15,13 @@
 // speculative target C / h. (Restitution applies to contacts, which do not exist yet.)
 // The hertz used is at most a quarter of the substep rate (as Box2D v3 limits contacts);
 // with more substeps the soft row approaches the rigid one.
+// A joint's equality rows are solved together, with the joint's whole K (RowBlocks.h),
+// in both passes, as Box2D v3 solves its point joints: softened row by row, a loaded
+// joint stretches about twice as far.
 
 #include <vector>
 
+#include "physics/solvers/RowBlocks.h"
 #include "physics/solvers/Solver.h"
 
 namespace tether {
@@ -35,6 +39,11 @@ class SoftStepSolver final : public Solver<D> {
  private:
   template <bool UseBias>
   void sweep(SolverContext<D>& context);
+  template <bool UseBias>
+  void solveRow(SolverContext<D>& context, size_t i, bool accumulate);
+  template <bool UseBias>
+  void solveBlock(SolverContext<D>& context, const RowBlock& block, bool accumulate);
+  RowBlocks<D> blocks_;
   std::vector<double> massScale_, impulseScale_;  // per row: soft, or 1 and 0 for a speculative row
   std::vector<char> slack_;                       // per row: a limit not reached this substep
 };

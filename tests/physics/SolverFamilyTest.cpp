@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string_view>
 #include <vector>
 
+#include "physics/scene/SceneLoader.h"
 #include "physics/solvers/SolverFactory.h"
 #include "physics/world/Measures.h"
 #include "tests/support/SceneFiles.h"
@@ -67,6 +69,7 @@ TEST(ExactLambda, GaussSeidelApproachesItFasterThanJacobi) {
     for (int i = 0; i < 10; ++i) world.step();
     struct Sink final : TraceSink {
       void record(const TracePoint& where, const RowIterationRecord& row) override {
+        if (std::string_view(where.phase) != "velocity") return;  // Jacobi's split impulse pass has no exact lambda
         if (where.iteration == last) worst = std::max(worst, std::abs(row.lambda - row.exactLambda));
         if (!std::isfinite(row.exactLambda)) missing = true;
       }
@@ -104,6 +107,29 @@ TEST(SoftStep, StiffensTowardsTheRigidAnswer) {
   EXPECT_LT(e4, 0.2 * e1);
   EXPECT_LT(e16, 0.2 * e4);
   EXPECT_LT(e16, 1e-4);
+}
+
+// Soft step solves a joint's equality rows as one block (RowBlocks.h): one relax
+// iteration leaves both rows of a pin at J v = 0 (its 2 x 2 K solved at once). Row by row,
+// the second row's impulse turns the plank and disturbs the first row's J v again.
+TEST(SoftStep, OneRelaxIterationSolvesBothRowsOfAPin) {
+  Scene scene = loadScene(R"({ "name": "pinned plank", "dimension": 2, "gravity": [0, -9.81], "dt": 0.016666666666666666,
+    "solver": { "type": "soft-step", "iterations": 1 },
+    "bodies": [
+      { "name": "pin", "shape": { "type": "point" }, "position": [0, 0], "static": true },
+      { "name": "plank", "shape": { "type": "box", "half_extents": [0.5, 0.1] }, "position": [0.4, 0.3], "orientation": 0.6435,
+        "mass": 1, "linear_velocity": [1, 2], "angular_velocity": 3 } ],
+    "constraints": [ { "type": "ball_socket", "name": "pin", "a": "pin", "b": "plank", "pivot": [0, 0] } ] })",
+                          "plank.json");
+  World<2>& world = std::get<World<2>>(scene.world);
+  advanceTo(world, StepPhase::RelaxIteration);
+  world.advancePhase();
+  const auto rows = world.rows();
+  const auto bodies = world.bodies();
+  ASSERT_EQ(rows.size(), 2u);
+  const double before = std::abs(rows[0].lambda) + std::abs(rows[1].lambda);
+  EXPECT_GT(before, 0.1);  // the pin has had work to do
+  for (const Row<2>& row : rows) EXPECT_NEAR(jacobianTimesVelocity<2>(row, bodies), 0.0, 1e-12);
 }
 
 // The tutorial's loop by hand: a static pin and one body of inverse mass 5 on a rod of

@@ -193,7 +193,7 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     substeps             substeps per step
     beta                 Baumgarte factor, 0 to 1
     warm_start           True or False
-    stabilisation        'baumgarte', 'none', 'position' or 'split'
+    stabilisation        'auto' (Baumgarte; Jacobi: split), 'baumgarte', 'none', 'position' or 'split'
     position_iterations  position projection's iterations
     accumulate           clamp the accumulated impulse (True) or each increment
     project_positions    direct: Newton steps onto C(x) = 0 after the positions move

@@ -57,7 +57,7 @@ class DirectSolver final : public Solver<D> {
   // Split impulse: one exact solve of the position rows; none with the projection on
   // (the Newton steps are the position correction).
   int splitImpulseIterations(const SolverSettings& settings) const override {
-    return !settings.projectPositions && settings.stabilisation == Stabilisation::Split ? 1 : 0;
+    return !settings.projectPositions && this->stabilisation(settings) == Stabilisation::Split ? 1 : 0;
   }
   // One Newton step of all rows at once.
   void projectPositions(PositionContext<D>& context) override;

@@ -21,6 +21,13 @@ template <int D>
 class JacobiSolver final : public Solver<D> {
  public:
   const char* name() const override { return "jacobi"; }
+  // Split impulse by default. Under Baumgarte with warm starting, the bias impulse that
+  // corrects C ends up in lambda and the next warm start applies it again; Jacobi's slow
+  // convergence takes out only part of it per step, and on a damped hanging chain the
+  // stale pushes keep it swinging for ever (4 J after 200 s at 20 iterations), at any
+  // omega that is also safe on a grid. With split impulse the correction never enters
+  // lambda, and it rests on the exact answer. ("baumgarte" still shows the failure.)
+  Stabilisation automaticStabilisation() const override { return Stabilisation::Split; }
   void iterate(SolverContext<D>& context) override;
 
  private:

@@ -45,10 +45,17 @@ class Solver {
   virtual ~Solver() = default;
   virtual const char* name() const = 0;
 
+  // What "auto" stabilisation is for this solver, and the stabilisation it uses.
+  // Baumgarte, unless the solver says otherwise (Jacobi: split impulse).
+  virtual Stabilisation automaticStabilisation() const { return Stabilisation::Baumgarte; }
+  Stabilisation stabilisation(const SolverSettings& settings) const {
+    return settings.stabilisation == Stabilisation::Auto ? automaticStabilisation() : settings.stabilisation;
+  }
+
   // Default stabilisation, as the settings choose: Baumgarte with beta and slop, or no
   // bias at all ("none", "position"; a slack limit keeps its speculative bias C / h).
   virtual void prepare(SolverContext<D>& context) {
-    const bool baumgarte = context.settings.stabilisation == Stabilisation::Baumgarte;
+    const bool baumgarte = stabilisation(context.settings) == Stabilisation::Baumgarte;
     const double beta = baumgarte ? context.settings.beta : 0.0;
     const double slop = baumgarte ? context.settings.slop : 0.0;
     for (Row<D>& row : context.rows) row.bias = baumgarteBias(row.kind, row.C, beta, slop, context.h);
@@ -84,7 +91,7 @@ class Solver {
   // Position iterations after the positions have moved (PositionIterations.h): how many,
   // and one of them. By default nonlinear Gauss-Seidel, with "position" stabilisation.
   virtual int positionIterations(const SolverSettings& settings) const {
-    return settings.stabilisation == Stabilisation::Position ? settings.positionIterations : 0;
+    return stabilisation(settings) == Stabilisation::Position ? settings.positionIterations : 0;
   }
   virtual void projectPositions(PositionContext<D>& context) { nonlinearGaussSeidelIteration(context); }
 
@@ -94,7 +101,7 @@ class Solver {
   // are never warm started. By default as many as the velocity iterations; the solvers
   // with a stabilisation of their own (soft step, XPBD, the tutorial's) have none.
   virtual int splitImpulseIterations(const SolverSettings& settings) const {
-    return settings.stabilisation == Stabilisation::Split ? settings.iterations : 0;
+    return stabilisation(settings) == Stabilisation::Split ? settings.iterations : 0;
   }
 };
 

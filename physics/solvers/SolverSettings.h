@@ -12,14 +12,16 @@ namespace tether {
 
 // How position error is fed back: Baumgarte (beta, slop), none, or position (no bias;
 // nonlinear Gauss-Seidel position iterations after the positions move).
-enum class Stabilisation { Baumgarte, None, Position, Split };
+// Auto is each solver's own choice (Solver::automaticStabilisation): Baumgarte, and
+// split impulse for Jacobi.
+enum class Stabilisation { Auto, Baumgarte, None, Position, Split };
 // Gauss-Seidel's row order: as the scene lists the rows, the other way round, a new
 // shuffle every substep, or colour by colour of a graph colouring (RowColouring.h).
 enum class RowOrder { Forward, Reverse, Shuffled, Colour };
 
 // Each choice's name in scene files, on the command line and in Python.
-inline constexpr std::array<std::pair<Stabilisation, const char*>, 4> stabilisationNames{
-    {{Stabilisation::Baumgarte, "baumgarte"}, {Stabilisation::None, "none"}, {Stabilisation::Position, "position"},
+inline constexpr std::array<std::pair<Stabilisation, const char*>, 5> stabilisationNames{
+    {{Stabilisation::Auto, "auto"}, {Stabilisation::Baumgarte, "baumgarte"}, {Stabilisation::None, "none"}, {Stabilisation::Position, "position"},
      {Stabilisation::Split, "split"}}};
 inline constexpr std::array<std::pair<RowOrder, const char*>, 4> rowOrderNames{
     {{RowOrder::Forward, "forward"}, {RowOrder::Reverse, "reverse"}, {RowOrder::Shuffled, "shuffled"}, {RowOrder::Colour, "colour"}}};
@@ -62,7 +64,7 @@ struct SolverSettings {
   double beta = 0.1;      // Baumgarte factor: the fraction of C removed per substep
   double slop = 0.0;      // |C| (metres or radians) tolerated before the bias acts
   bool warmStart = true;  // start each substep from the previous substep's lambda
-  Stabilisation stabilisation = Stabilisation::Baumgarte;
+  Stabilisation stabilisation = Stabilisation::Auto;  // auto: Baumgarte (Jacobi: split)
   int positionIterations = 3;     // with position stabilisation
   // direct: after the positions move, Newton steps that project them onto C(x) = 0 (at
   // most DirectSolver::maxNewtonSteps of them; off to watch the velocity solve drift)

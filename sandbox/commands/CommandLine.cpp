@@ -35,8 +35,8 @@ void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
   command.add_option("--substeps", v.substeps, "Substeps per step (1 to 10000)");
   command.add_option("--beta", v.beta, "Baumgarte factor, 0 to 1");
   command.add_option("--warm-start", o.warmStart, "on or off")->check(CLI::IsMember({"on", "off"}));
-  command.add_option("--stabilisation,--stabilization", v.stabilisation, "baumgarte, none, position or split")
-      ->check(CLI::IsMember({"baumgarte", "none", "position", "split"}));
+  command.add_option("--stabilisation,--stabilization", v.stabilisation, "auto (Baumgarte; Jacobi: split), baumgarte, none, position or split")
+      ->check(CLI::IsMember({"auto", "baumgarte", "none", "position", "split"}));
   command.add_option("--position-iterations", v.positionIterations, "Position iterations (0 to 1000)");
   command.add_option("--accumulate", o.accumulate, "Clamp the accumulated impulse: on or off")
       ->check(CLI::IsMember({"on", "off"}));

@@ -155,13 +155,15 @@ TEST(Catenary, XpbdWithSmallStepsHoldsTheExactCatenary) {
 // back at every warm start, and twenty under-relaxed iterations take out less of it
 // than returns (Gauss-Seidel at 5 iterations swings the same way; the README's solver
 // table). With split impulse the position correction is never warm started, and Jacobi,
-// Gauss-Seidel and the direct solver all rest on the exact catenary.
+// Gauss-Seidel and the direct solver all rest on the exact catenary. Jacobi's automatic
+// stabilisation (the scene's, unset) is split impulse: by default it rests.
 TEST(Catenary, DampedChainRestsOnTheExactCatenaryWithSplitImpulse) {
   const std::string chain = std::string(TETHER_TEST_DATA_DIR) + "/damped_chain.json";
   for (const char* solver : {"jacobi", "gauss-seidel", "direct"}) {
     checkBridgeSettlesIntoCatenary<2>(chain, 200.0, solver, 1e-9, 0, false, Stabilisation::Split);
   }
-  checkBridgeSettlesIntoCatenary<2>(chain, 200.0, "gauss-seidel", 1e-9);  // converged: Baumgarte rests too
+  checkBridgeSettlesIntoCatenary<2>(chain, 200.0, "jacobi", 1e-9);        // auto: split impulse
+  checkBridgeSettlesIntoCatenary<2>(chain, 200.0, "gauss-seidel", 1e-9);  // auto: Baumgarte, converged: rests too
 }
 
 TEST(Catenary, SiRopeBridgeSettlesIntoExactCatenary) {

@@ -9,7 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -51,11 +55,10 @@ RunResult runScene(const std::string& path, double seconds, Configure configure)
 
 // Soft step on P4. Before, the relax pass solved J v = 0 with the Jacobian of the
 // substep's start after the positions had moved: at 1 substep the bridge tore (8.7 m at
-// 1 iteration, 36 m at 8, worse with every iteration). Relaxed at the current poses, the
-// error at 10 s falls as iterations grow, towards the soft rows' own stretch (a soft row
-// of the quarter-rate 15 Hz holds its load at C = K F / omega^2: tens of centimetres on
-// plank-to-plank pins of K ~ 8 / kg carrying ~1 kN), and at 4 substeps (60 Hz rows) the
-// bridge holds within 5 cm.
+// 1 iteration, 36 m at 8, worse with every iteration). Relaxed at the current poses, and
+// with each pin's two rows solved as one block (RowBlocks.h), the bridge sinks onto the
+// soft rows' own stretch and swings there; the worst error over the run falls as the
+// iterations grow. At 2 substeps (30 Hz rows) it holds within 15 cm, at 4 (60 Hz) 5 cm.
 TEST(Stability, SoftStepHoldsTheLoadedBridgeAndMoreIterationsNeverHurt) {
   double previous = INFINITY;
   for (int iterations : {1, 2, 4, 8, 16, 32}) {
@@ -65,18 +68,64 @@ TEST(Stability, SoftStepHoldsTheLoadedBridgeAndMoreIterationsNeverHurt) {
       s.substeps = 1;
     });
     ASSERT_TRUE(r.finite) << iterations;
-    EXPECT_LT(r.endError, 1.0) << iterations << " iterations";
-    EXPECT_LE(r.endError, previous * 1.001) << iterations << " iterations: more iterations made it worse";
-    previous = r.endError;
+    EXPECT_LT(r.endError, 0.5) << iterations << " iterations";
+    EXPECT_LE(r.runError, previous * 1.001) << iterations << " iterations: more iterations made it worse";
+    previous = r.runError;
   }
-  for (int iterations : {1, 4}) {
-    const RunResult r = runScene(dataScene("p4_loaded_bridge"), 10.0, [&](SolverSettings& s) {
-      s.type = "soft-step";
-      s.iterations = iterations;
-      s.substeps = 4;
-    });
-    EXPECT_LT(r.endError, 0.05) << iterations << " iterations, 4 substeps";
+  for (int substeps : {2, 4}) {
+    for (int iterations : {1, 4, 32}) {
+      const RunResult r = runScene(dataScene("p4_loaded_bridge"), 10.0, [&](SolverSettings& s) {
+        s.type = "soft-step";
+        s.iterations = iterations;
+        s.substeps = substeps;
+      });
+      EXPECT_LT(r.endError, substeps == 2 ? 0.15 : 0.05) << iterations << " iterations, " << substeps << " substeps";
+    }
   }
+}
+
+// What soft step at 1 substep cannot do better: at rest every soft update is zero,
+// -massScale K^-1 (b C) - impulseScale lambda = 0 with b = omega / (2 zeta + h omega), which
+// leaves C = K lambda / (h omega^2) = K F / omega^2 whatever zeta and the iterations (a
+// soft row is a spring of stiffness omega^2 / K). With the block solve K is the pin's
+// 2 x 2 matrix, here worked out from the bodies: K = sum_b (1/m_b) I + (1/I_b) r_b' r_b'^T
+// (r' = r turned by 90 degrees). On P4 at 1 substep (omega = 2 pi 15 Hz, the cap at a
+// quarter of the step rate) the middle pin, whose 780 N pulls across the plank it sits
+// on, stretches 0.42 m; every other plank pin 0.18-0.19 m (K = 2/kg along its plank).
+TEST(Stability, SoftStepRestsOnTheSoftRowsOwnStretch) {
+  Scene scene = testing::loadSceneFile(dataScene("p4_loaded_bridge"));
+  World<2>& world = std::get<World<2>>(scene.world);
+  auto settings = world.settings();
+  settings.solver.type = "soft-step";
+  settings.solver.iterations = 32;
+  settings.solver.substeps = 1;
+  world.setSettings(settings);
+  for (int i = 0; i < 1800; ++i) world.step();  // 30 s
+  ASSERT_LT(kineticEnergy(world), 1e-3);
+  const double h = settings.dt;
+  const double omega = 2.0 * std::numbers::pi * std::min(settings.solver.hertz, 0.25 / h);
+  const auto bodies = world.bodies();
+  const auto rows = world.rows();
+  size_t first = 0;
+  double largest = 0.0;
+  for (const auto& constraint : world.constraints()) {
+    ASSERT_EQ(constraint->rowCount(), 2);
+    const Row<2>& x = rows[first];
+    const Row<2>& y = rows[first + 1];
+    Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
+    for (const auto& [body, arm] : {std::pair{x.bodyA, x.armA}, std::pair{x.bodyB, x.armB}}) {
+      const Body<2>& b = bodies[size_t(body)];
+      const Eigen::Vector2d turned(-arm.y(), arm.x());
+      K += b.inverseMass * Eigen::Matrix2d::Identity() + b.inverseInertiaWorld * turned * turned.transpose();
+    }
+    const Eigen::Vector2d C(x.C, y.C), lambda(x.lambda, y.lambda);
+    const Eigen::Vector2d expected = -K * lambda / (h * omega * omega);
+    EXPECT_LT((C - expected).norm(), 1e-3 * C.norm() + 1e-9) << constraint->name() << ": C " << C.transpose()
+                                                             << ", K F / omega^2 " << expected.transpose();
+    largest = std::max(largest, C.norm());
+    first += 2;
+  }
+  EXPECT_GT(largest, 0.3);  // the middle pin: above the 30 cm the issue hoped for, at rest
 }
 
 // The relax rows are the rows at the poses the positions moved to: a rod's C there is
@@ -113,12 +162,45 @@ TEST(Stability, SplitImpulseHoldsTheHeavyLoadWhereBaumgarteBlowsUp) {
 }
 
 // Jacobi under Baumgarte on the damped hanging chain does not come to rest (the
-// failure the README explains; CatenaryTest shows it resting with split impulse).
+// failure the README explains; CatenaryTest shows it resting with split impulse, its
+// automatic stabilisation).
 TEST(Stability, JacobiUnderBaumgarteKeepsTheDampedChainSwinging) {
   Scene scene = testing::loadSceneFile(dataScene("damped_chain"));
   World<2>& world = std::get<World<2>>(scene.world);
+  auto settings = world.settings();
+  settings.solver.stabilisation = Stabilisation::Baumgarte;
+  world.setSettings(settings);
   for (int i = 0; i < 6000; ++i) world.step();  // 100 s
   EXPECT_GT(kineticEnergy(world), 1e-3);  // a resting chain would be at 1e-20 J
+}
+
+// Jacobi on a grid: an 8 x 8 braced net of beads (tests/data/braced_net.json, rods along
+// rows, columns and both diagonals: a rigid plate) hung from its top corners where it
+// rests. The exact answer is the start: every rod at its length, nothing moving. Under
+// Baumgarte no relaxation serves both this grid and the damped chain (omega 0.9 rests the
+// chain and blows the grid up within a second; 0.5 blows it up within 20 s and leaves the
+// chain swinging); with split impulse (Jacobi's automatic stabilisation) it stays put.
+TEST(Stability, JacobiKeepsABracedGridAtRestWithSplitImpulseAndNotUnderBaumgarte) {
+  for (const Stabilisation stabilisation : {Stabilisation::Auto, Stabilisation::Baumgarte}) {
+    Scene scene = testing::loadSceneFile(dataScene("braced_net"));
+    World<2>& world = std::get<World<2>>(scene.world);
+    auto settings = world.settings();
+    settings.solver.stabilisation = stabilisation;
+    world.setSettings(settings);
+    const std::vector<Body<2>> start(world.bodies().begin(), world.bodies().end());
+    double energy = 0.0, drift = 0.0;
+    for (int i = 0; i < 1800 && std::isfinite(energy) && energy < 1e6; ++i) {  // 30 s
+      world.step();
+      energy = kineticEnergy(world);
+    }
+    for (size_t b = 0; b < start.size(); ++b) drift = std::max(drift, (world.bodies()[b].position - start[b].position).norm());
+    if (stabilisation == Stabilisation::Auto) {
+      EXPECT_LT(drift, 1e-9) << "split impulse";
+      EXPECT_LT(energy, 1e-12) << "split impulse";
+    } else {
+      EXPECT_FALSE(drift < 1e-3 && energy < 1e-3) << "Baumgarte: it no longer fails; the README says it does";
+    }
+  }
 }
 
 // The trace's residual is the row's |J v + b| after the whole sweep: on P3 cold at 64

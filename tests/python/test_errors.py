@@ -69,7 +69,7 @@ def test_a_bad_setting_raises_value_error_naming_the_keyword(settings, option, m
 def test_words_are_checked_as_on_the_command_line():
     with pytest.raises(ValueError, match="order: expected forward, reverse, shuffled or colour, got 'backwards'"):
         tether.load("pendulum", order="backwards")
-    with pytest.raises(ValueError, match="stabilisation: expected baumgarte, none, position or split"):
+    with pytest.raises(ValueError, match="stabilisation: expected auto, baumgarte, none, position or split"):
         tether.load("pendulum", stabilisation="soft")
 
 

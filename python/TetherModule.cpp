@@ -229,7 +229,7 @@ rod has 1 row, a ball-and-socket D), in the world's row order, with the columns 
     clamped                   whether the bounds changed it (bool)
     jv_after                  J v right after the row's update (m/s; rad/s)
     phase                     'velocity' iterations, split impulse's 'split' ones, or soft step's 'relax' ones
-    residual                  |J v + b + gamma lambda| after the whole sweep (m/s; rad/s)
+    residual                  |J v + b + gamma lambda| after the whole sweep (m/s; rad/s; relax: |J v - rate|)
     exact_lambda              the direct solution of the same rows at the start of the
                               solve (N s; NaN where K is singular)
     penalty, force            AVBD's penalty k on the row (N/m) and its force f (N; its

@@ -95,6 +95,22 @@ double rowVelocityError(const RowType& row, double jv) {
   return jv + row.bias + row.softness * row.lambda;
 }
 
+// A limit row away from its limit (a slack rope, C < 0; a contact with a gap, C > 0):
+// its bias is the speculative C / h, which lets the bodies close the gap and no more.
+template <class RowType>
+bool isSlack(const RowType& row) {
+  return (row.kind == RowKind::AtMostZero && row.C < 0.0) || (row.kind == RowKind::AtLeastZero && row.C > 0.0);
+}
+
+// What a relax pass (soft step's, after the positions move) drives to zero: the rigid row
+// without its position correction, J v - rate (a moving target still moves). Rows whose
+// bias is a target keep J v + b + gamma lambda: a slack limit may not pull its bodies past
+// slack, a motor keeps its speed, a spring its force, a bouncing contact its bounce.
+template <class RowType>
+double relaxVelocityError(const RowType& row, double jv) {
+  return isSlack(row) || row.keepsBias ? rowVelocityError(row, jv) : jv - row.rate;
+}
+
 // Rows whose velocity target is their own (RowTargets.h), not a position correction:
 // motors and springs. Solvers neither soften them nor project them.
 template <int D>
@@ -143,9 +159,11 @@ double jacobianTimesVelocity(const Row<D>& row, std::span<const Body<D>> bodies)
 // The velocity residual of a row, |J v + b|, with the bounds taken into account: a row
 // held at a bound by the clamp (a slack rope, a separating contact) has no residual when
 // the solver would push it further past that bound.
+// relax: the residual of the relax pass's equation (relaxVelocityError) instead.
 template <int D>
-double rowResidual(const Row<D>& row, std::span<const Body<D>> bodies) {
-  const double r = rowVelocityError(row, jacobianTimesVelocity(row, bodies));
+double rowResidual(const Row<D>& row, std::span<const Body<D>> bodies, bool relax = false) {
+  const double jv = jacobianTimesVelocity(row, bodies);
+  const double r = relax ? relaxVelocityError(row, jv) : rowVelocityError(row, jv);
   // The solver's next delta lambda is -effectiveMass r.
   if (row.lambda >= row.upper && r < 0.0) return 0.0;
   if (row.lambda <= row.lower && r > 0.0) return 0.0;

@@ -7,6 +7,7 @@
 // records on to the caller's sink, in the order the solver made them.
 
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "physics/body/Body.h"
@@ -22,11 +23,13 @@ class IterationTrace final : public TraceSink {
     records_.push_back(row);
   }
 
-  // After the iteration: each record's residual (Row.h's rowResidual), then the sink.
+  // After the iteration: each record's residual (Row.h's rowResidual; in a relax
+  // iteration, of the relax equation, J v - rate without the bias), then the sink.
   template <int D>
   void forward(std::span<const Row<D>> rows, std::span<const Body<D>> bodies, TraceSink& sink) {
+    const bool relax = std::string_view(where_.phase) == "relax";
     for (RowIterationRecord& record : records_) {
-      record.residual = rowResidual(rows[size_t(record.row)], bodies);
+      record.residual = rowResidual(rows[size_t(record.row)], bodies, relax);
       sink.record(where_, record);
     }
     records_.clear();

@@ -19,15 +19,12 @@ void SoftStepSolver<D>::prepare(SolverContext<D>& context) {
   const double biasRate = omega / a1;
   massScale_.resize(context.rows.size());
   impulseScale_.resize(context.rows.size());
-  slack_.resize(context.rows.size());
   for (size_t i = 0; i < context.rows.size(); ++i) {
     Row<D>& row = context.rows[i];
-    const bool slack = (row.kind == RowKind::AtMostZero && row.C < 0.0) || (row.kind == RowKind::AtLeastZero && row.C > 0.0);
-    slack_[i] = slack;
     if (setsItsOwnTarget(row)) {  // their own target (RowTargets.h)
       massScale_[i] = 1.0;
       impulseScale_[i] = 0.0;
-    } else if (slack) {  // speculative: close the gap within the substep, no more
+    } else if (isSlack(row)) {  // speculative: close the gap within the substep, no more
       row.bias = row.C / h;
       massScale_[i] = 1.0;
       impulseScale_[i] = 0.0;
@@ -61,13 +58,8 @@ void SoftStepSolver<D>::solveRow(SolverContext<D>& context, size_t i, bool accum
   double delta;
   if constexpr (UseBias) {
     delta = -row.effectiveMass * massScale_[i] * rowVelocityError(row, jv) - impulseScale_[i] * row.lambda;
-  } else if (slack_[i] || row.keepsBias) {
-    // Relax keeps the targets that are not position corrections: a slack rope may not
-    // pull its bodies past slack, a motor keeps its speed, a spring its force, a
-    // bouncing contact its bounce.
-    delta = -row.effectiveMass * rowVelocityError(row, jv);
   } else {
-    delta = -row.effectiveMass * (jv - row.rate);  // rigid and unbiased (a moving target still moves)
+    delta = -row.effectiveMass * relaxVelocityError(row, jv);  // rigid, without the position correction
   }
   updateRow(context, i, jv, delta, accumulate);
 }
@@ -85,7 +77,7 @@ void SoftStepSolver<D>::solveBlock(SolverContext<D>& context, const RowBlock& bl
   for (int k = 0; k < n; ++k) {
     const Row<D>& row = context.rows[size_t(block.first + k)];
     jv[k] = jacobianTimesVelocity<D>(row, bodies);
-    error[k] = UseBias ? jv[k] + row.bias : jv[k] - row.rate;
+    error[k] = UseBias ? jv[k] + row.bias : relaxVelocityError(row, jv[k]);
   }
   ClampedLambda next[maxRows];
   for (int k = 0; k < n; ++k) {

@@ -45,7 +45,6 @@ class SoftStepSolver final : public Solver<D> {
   void solveBlock(SolverContext<D>& context, const RowBlock& block, bool accumulate);
   RowBlocks<D> blocks_;
   std::vector<double> massScale_, impulseScale_;  // per row: soft, or 1 and 0 for a speculative row
-  std::vector<char> slack_;                       // per row: a limit not reached this substep
 };
 
 }  // namespace tether

@@ -122,6 +122,13 @@ TEST(SoftStep, OneRelaxIterationSolvesBothRowsOfAPin) {
     "constraints": [ { "type": "ball_socket", "name": "pin", "a": "pin", "b": "plank", "pivot": [0, 0] } ] })",
                           "plank.json");
   World<2>& world = std::get<World<2>>(scene.world);
+  struct Sink final : TraceSink {
+    void record(const TracePoint& where, const RowIterationRecord& row) override {
+      if (std::string_view(where.phase) == "relax") residuals.push_back(row.residual);
+    }
+    std::vector<double> residuals;
+  } sink;
+  world.setTraceSink(&sink);
   advanceTo(world, StepPhase::RelaxIteration);
   world.advancePhase();
   const auto rows = world.rows();
@@ -129,7 +136,13 @@ TEST(SoftStep, OneRelaxIterationSolvesBothRowsOfAPin) {
   ASSERT_EQ(rows.size(), 2u);
   const double before = std::abs(rows[0].lambda) + std::abs(rows[1].lambda);
   EXPECT_GT(before, 0.1);  // the pin has had work to do
-  for (const Row<2>& row : rows) EXPECT_NEAR(jacobianTimesVelocity<2>(row, bodies), 0.0, 1e-12);
+  for (const Row<2>& row : rows) {
+    EXPECT_NEAR(jacobianTimesVelocity<2>(row, bodies), 0.0, 1e-12);
+    EXPECT_GT(std::abs(row.bias), 1e-4);  // the position correction the relax pass leaves out
+  }
+  // The trace's residual of a relax iteration is that of the relax equation, J v = 0.
+  ASSERT_EQ(sink.residuals.size(), 2u);
+  for (double residual : sink.residuals) EXPECT_LT(residual, 1e-12);
 }
 
 // The tutorial's loop by hand: a static pin and one body of inverse mass 5 on a rod of

@@ -39,6 +39,7 @@ tether_test_suite(physics_tests
   physics/RowColouringTest.cpp
   physics/StabilityTest.cpp
   physics/BreakableTest.cpp
+  physics/RowBlocksTest.cpp
 )
 target_compile_definitions(physics_tests PRIVATE TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -23,6 +23,7 @@
 // ropes, limits, motors and springs stay single rows, as does a joint whose K is
 // singular (a row no body can move along).
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -79,9 +80,42 @@ class RowBlocks {
   std::span<const RowBlock> blocks() const { return blocks_; }
   const double* inverse(const RowBlock& block) const { return inverses_.data() + block.inverse; }
 
- private:
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, maxRows, maxRows>;
+  // inverse = K^-1 for a symmetric positive definite n x n K (row-major); false when a
+  // pivot is below 1e-12 of K's largest diagonal entry (K singular: a row no body moves
+  // along, or two rows that are the same). 2 x 2 and 3 x 3 (every ball-and-socket, a 2D
+  // weld) by the adjugate, larger ones (a 3D hinge or weld) by Eigen's LDL^T.
+  static bool invert(const double* K, int n, double* inverse) {
+    double largest = 0.0;
+    for (int k = 0; k < n; ++k) largest = std::max(largest, K[k * n + k]);
+    const double tiny = 1e-12 * largest;
+    if (n == 2) {
+      const double a = K[0], b = K[1], d = K[3];
+      const double det = a * d - b * b;
+      if (!(a > tiny && det > tiny * a)) return false;
+      inverse[0] = d / det;
+      inverse[1] = inverse[2] = -b / det;
+      inverse[3] = a / det;
+      return true;
+    }
+    if (n == 3) {
+      const double a = K[0], b = K[1], c = K[2], e = K[4], f = K[5], i = K[8];
+      const double A = e * i - f * f, B = c * f - b * i, C = b * f - c * e;  // cofactors of the first row
+      const double det = a * A + b * B + c * C;
+      const double minor2 = a * e - b * b;  // leading minors: positive for positive definite
+      if (!(a > tiny && minor2 > tiny * a && det > tiny * minor2)) return false;
+      const double entries[9] = {A, B, C, B, a * i - c * c, b * c - a * f, C, b * c - a * f, minor2};
+      for (int k = 0; k < 9; ++k) inverse[k] = entries[k] / det;
+      return true;
+    }
+    using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, maxRows, maxRows>;
+    const Eigen::Map<const Matrix> map(K, n, n);
+    const Eigen::LDLT<Matrix> ldlt(map);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > tiny)) return false;
+    Eigen::Map<Matrix>(inverse, n, n) = ldlt.solve(Matrix::Identity(n, n));
+    return true;
+  }
 
+ private:
   static bool solvedTogether(const Row<D>& row) {
     return row.kind == RowKind::Equality && !setsItsOwnTarget(row) && !row.keepsBias && row.frictionNormalOffset == 0 &&
            row.softness == 0.0 && row.effectiveMass > 0.0 && std::isinf(row.lower) && std::isinf(row.upper);
@@ -90,23 +124,21 @@ class RowBlocks {
 
   // K of rows first .. first + n - 1 and its inverse; false (no block) when K is singular.
   bool addBlock(std::span<const Row<D>> rows, int first, int n) {
-    Matrix K(n, n);
+    double K[maxRows * maxRows];
     for (int k = 0; k < n; ++k) {
-      for (int l = 0; l < n; ++l) {
+      for (int l = k; l < n; ++l) {
         const Row<D>& a = rows[size_t(first + k)];
         const Row<D>& b = rows[size_t(first + l)];
-        K(k, l) = rowCoupling<D>(a, true, b, true) + rowCoupling<D>(a, false, b, false);
+        K[k * n + l] = K[l * n + k] = rowCoupling<D>(a, true, b, true) + rowCoupling<D>(a, false, b, false);
       }
     }
-    const Eigen::LDLT<Matrix> ldlt(K);
-    const auto pivots = ldlt.vectorD();
-    if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * K.diagonal().maxCoeff())) return false;
-    const Matrix inverse = ldlt.solve(Matrix::Identity(n, n));
-    const int offset = int(inverses_.size());
-    for (int k = 0; k < n; ++k) {
-      for (int l = 0; l < n; ++l) inverses_.push_back(inverse(k, l));
+    const size_t offset = inverses_.size();
+    inverses_.resize(offset + size_t(n * n));
+    if (!invert(K, n, inverses_.data() + offset)) {
+      inverses_.resize(offset);
+      return false;
     }
-    blocks_.push_back({first, n, offset});
+    blocks_.push_back({first, n, int(offset)});
     return true;
   }
 

@@ -50,6 +50,12 @@ std::string listOfNames(const std::array<std::pair<Enum, const char*>, N>& names
 }
 inline const char* nameOf(Stabilisation s) { return nameOf(s, stabilisationNames); }
 inline const char* nameOf(RowOrder o) { return nameOf(o, rowOrderNames); }
+// What a one-line summary of the settings adds for a stabilisation that is not
+// Baumgarte (", split stabilisation"), given the one the solver uses
+// (Solver::stabilisation: "auto" resolved); nothing for Baumgarte.
+inline std::string stabilisationSuffix(Stabilisation used) {
+  return used == Stabilisation::Baumgarte ? std::string() : std::string(", ") + nameOf(used) + " stabilisation";
+}
 
 // The most a scene file or the command line may ask for: beyond them a step takes longer
 // than anyone waits for, and a typo (1e9 iterations) would hang the program.

@@ -157,7 +157,8 @@ int runWorld(World<D>& world, const SceneInfo& info, const RunPlan& plan) {
   std::cout << info.name << ": " << steps << " steps of " << formatNumber(s.dt) << " s (t = "
             << formatNumber(world.time()) << " s), " << s.solver.type << " x" << s.solver.iterations
             << " iterations, " << s.solver.substeps << " substep(s), beta " << formatNumber(s.solver.beta)
-            << ", warm start " << (s.solver.warmStart ? "on" : "off") << "\n  max |C| " << formatNumber(errors.max)
+            << ", warm start " << (s.solver.warmStart ? "on" : "off")
+            << stabilisationSuffix(world.solver().stabilisation(s.solver)) << "\n  max |C| " << formatNumber(errors.max)
             << ", rms |C| " << formatNumber(errors.rms) << ", energy "
             << formatNumber(kineticEnergy(world) + potentialEnergy(world)) << " J, "
             << formatNumber(seconds * 1e6 / double(std::max(steps, 1L))) << " us per step"

@@ -494,7 +494,8 @@ std::vector<std::string> overlayLines(const World<D>& world, const DrawOptions& 
   }
   std::string solver = s.solver.type + ", " + std::to_string(s.solver.iterations) + " iterations, " +
                        std::to_string(s.solver.substeps) + (s.solver.substeps == 1 ? " substep" : " substeps") +
-                       ", beta " + displayNumber(s.solver.beta) + ", warm start " + (s.solver.warmStart ? "on" : "off");
+                       ", beta " + displayNumber(s.solver.beta) + ", warm start " + (s.solver.warmStart ? "on" : "off") +
+                       stabilisationSuffix(world.solver().stabilisation(s.solver));
   return {options.sceneName, time, solver, "max |C| = " + displayNumber(constraintErrors(world).max)};
 }
 

@@ -15,8 +15,7 @@
 // each world axis: a plank pulled along its own axis has K = 2/m along it (a plank's
 // turning does not move its end along the plank), but the x and y rows each count the
 // turning as well (K_ii up to 8/m), and the joint stretches about twice as far.
-// Box2D v3 solves its point joints as a 2 x 2 block (b2Solve22 in revolute_joint.c);
-// Erin Catto, "Solver2D" (2024) compares the two.
+// Box2D v3 solves its point joints as a 2 x 2 block (b2Solve22 in revolute_joint.c).
 //
 // Which rows make a block: a constraint's consecutive rows that are plain equalities
 // (no bounds, no friction, no target of their own, the same two bodies). Contacts,

@@ -118,13 +118,12 @@ TEST(Avbd, WarmStartedChainApproachesItsWeightAsIterationsGrow) {
 // iterations. Every pin joint stays within 1% of the 1 m link length over the whole run
 // (the sequential impulse solvers tear it by tens of metres).
 TEST(Avbd, HeavyRopeKeepsEveryJointWithinOnePercent) {
-  Scene scene = testing::loadBuiltinScene("heavy_rope");
+  Scene scene = testing::loadSceneFileWith(testing::builtinScenePath("heavy_rope"), [](auto& settings) {
+    settings.solver.type = "avbd";
+    settings.solver.iterations = 10;
+    settings.dt = 1.0 / 60.0;
+  });
   World<2>& world = std::get<World<2>>(scene.world);
-  auto settings = world.settings();
-  settings.solver.type = "avbd";
-  settings.solver.iterations = 10;
-  settings.dt = 1.0 / 60.0;
-  world.setSettings(settings);
   double worst = 0.0;
   for (int i = 0; i < 600; ++i) {
     world.step();
@@ -136,11 +135,9 @@ TEST(Avbd, HeavyRopeKeepsEveryJointWithinOnePercent) {
 
 // The pendulum (1 kg on a 1 m rod from horizontal): BDF1 only takes energy away, never adds.
 TEST(Avbd, PendulumEnergyDoesNotGrow) {
-  Scene scene = testing::loadBuiltinScene("pendulum");
+  Scene scene = testing::loadSceneFileWith(testing::builtinScenePath("pendulum"),
+                                           [](auto& settings) { settings.solver.type = "avbd"; });
   World<2>& world = std::get<World<2>>(scene.world);
-  auto settings = world.settings();
-  settings.solver.type = "avbd";
-  world.setSettings(settings);
   const double start = kineticEnergy(world) + potentialEnergy(world);
   double highest = start, lowest = start;
   for (int i = 0; i < 600; ++i) {

@@ -37,13 +37,10 @@ struct RunResult {
 // Runs a 2D scene file for `seconds` with the settings changed by `configure`.
 template <class Configure>
 RunResult runScene(const std::string& path, double seconds, Configure configure) {
-  Scene scene = testing::loadSceneFile(path);
+  Scene scene = testing::loadSceneFileWith(path, [&](auto& settings) { configure(settings.solver); });
   World<2>& world = std::get<World<2>>(scene.world);
-  auto settings = world.settings();
-  configure(settings.solver);
-  world.setSettings(settings);
   RunResult result;
-  const long steps = std::lround(seconds / settings.dt);
+  const long steps = std::lround(seconds / world.settings().dt);
   for (long i = 0; i < steps && result.finite; ++i) {
     world.step();
     result.finite = world.isFinite();
@@ -93,13 +90,13 @@ TEST(Stability, SoftStepHoldsTheLoadedBridgeAndMoreIterationsNeverHurt) {
 // quarter of the step rate) the middle pin, whose 780 N pulls across the plank it sits
 // on, stretches 0.42 m; every other plank pin 0.18-0.19 m (K = 2/kg along its plank).
 TEST(Stability, SoftStepRestsOnTheSoftRowsOwnStretch) {
-  Scene scene = testing::loadSceneFile(dataScene("p4_loaded_bridge"));
+  Scene scene = testing::loadSceneFileWith(dataScene("p4_loaded_bridge"), [](auto& settings) {
+    settings.solver.type = "soft-step";
+    settings.solver.iterations = 32;
+    settings.solver.substeps = 1;
+  });
   World<2>& world = std::get<World<2>>(scene.world);
-  auto settings = world.settings();
-  settings.solver.type = "soft-step";
-  settings.solver.iterations = 32;
-  settings.solver.substeps = 1;
-  world.setSettings(settings);
+  const auto& settings = world.settings();
   for (int i = 0; i < 1800; ++i) world.step();  // 30 s
   ASSERT_LT(kineticEnergy(world), 1e-3);
   const double h = settings.dt;
@@ -165,11 +162,9 @@ TEST(Stability, SplitImpulseHoldsTheHeavyLoadWhereBaumgarteBlowsUp) {
 // failure the README explains; CatenaryTest shows it resting with split impulse, its
 // automatic stabilisation).
 TEST(Stability, JacobiUnderBaumgarteKeepsTheDampedChainSwinging) {
-  Scene scene = testing::loadSceneFile(dataScene("damped_chain"));
+  Scene scene = testing::loadSceneFileWith(dataScene("damped_chain"),
+                                           [](auto& settings) { settings.solver.stabilisation = Stabilisation::Baumgarte; });
   World<2>& world = std::get<World<2>>(scene.world);
-  auto settings = world.settings();
-  settings.solver.stabilisation = Stabilisation::Baumgarte;
-  world.setSettings(settings);
   for (int i = 0; i < 6000; ++i) world.step();  // 100 s
   EXPECT_GT(kineticEnergy(world), 1e-3);  // a resting chain would be at 1e-20 J
 }
@@ -182,11 +177,9 @@ TEST(Stability, JacobiUnderBaumgarteKeepsTheDampedChainSwinging) {
 // chain swinging); with split impulse (Jacobi's automatic stabilisation) it stays put.
 TEST(Stability, JacobiKeepsABracedGridAtRestWithSplitImpulseAndNotUnderBaumgarte) {
   for (const Stabilisation stabilisation : {Stabilisation::Auto, Stabilisation::Baumgarte}) {
-    Scene scene = testing::loadSceneFile(dataScene("braced_net"));
+    Scene scene = testing::loadSceneFileWith(dataScene("braced_net"),
+                                             [&](auto& settings) { settings.solver.stabilisation = stabilisation; });
     World<2>& world = std::get<World<2>>(scene.world);
-    auto settings = world.settings();
-    settings.solver.stabilisation = stabilisation;
-    world.setSettings(settings);
     const std::vector<Body<2>> start(world.bodies().begin(), world.bodies().end());
     double energy = 0.0, drift = 0.0;
     for (int i = 0; i < 1800 && std::isfinite(energy) && energy < 1e6; ++i) {  // 30 s
@@ -208,12 +201,11 @@ TEST(Stability, JacobiKeepsABracedGridAtRestWithSplitImpulseAndNotUnderBaumgarte
 // it falls, and says the solve is unfinished. (Measured right after each row's own
 // update, as it was, it read below 1e-15 in every iteration.)
 TEST(Stability, TraceResidualFallsAsTheSolverConverges) {
-  Scene scene = testing::loadSceneFile(dataScene("p3_load_1000"));
+  Scene scene = testing::loadSceneFileWith(dataScene("p3_load_1000"), [](auto& settings) {
+    settings.solver.iterations = 64;
+    settings.solver.warmStart = false;
+  });
   World<2>& world = std::get<World<2>>(scene.world);
-  auto settings = world.settings();
-  settings.solver.iterations = 64;
-  settings.solver.warmStart = false;
-  world.setSettings(settings);
   struct Sink final : TraceSink {
     void record(const TracePoint& where, const RowIterationRecord& row) override {
       if (size_t(where.iteration) > worst.size()) worst.resize(size_t(where.iteration), 0.0);
@@ -238,11 +230,9 @@ TEST(Stability, TraceResidualFallsAsTheSolverConverges) {
 // (but for round-off and the first step's sag under gravity, 6e-10 of it, which no
 // Newton step can take out while the line is straight and K singular).
 TEST(Stability, DirectSolverNeverMakesTheTutorialBridgeWorseThanItStarts) {
-  Scene scene = testing::loadBuiltinScene("seed_rope_bridge");
+  Scene scene = testing::loadSceneFileWith(testing::builtinScenePath("seed_rope_bridge"),
+                                           [](auto& settings) { settings.solver.type = "direct"; });
   World<3>& world = std::get<World<3>>(scene.world);
-  auto settings = world.settings();
-  settings.solver.type = "direct";
-  world.setSettings(settings);
   const double initial = constraintErrors(world).max;
   ASSERT_GT(initial, 1.0);
   for (int i = 0; i < 1200; ++i) {

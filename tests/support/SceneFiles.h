@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "physics/scene/SceneLoader.h"
@@ -32,6 +33,21 @@ inline Scene loadSceneFile(const std::string& path) {
 }
 
 inline Scene loadBuiltinScene(const std::string& id) { return loadSceneFile(builtinScenePath(id)); }
+
+// A scene file whose world's settings (dt, gravity, solver) configure(settings) changes
+// first: a scene run under a solver or setting of the test's own.
+template <class Configure>
+Scene loadSceneFileWith(const std::string& path, Configure configure) {
+  Scene scene = loadSceneFile(path);
+  std::visit(
+      [&](auto& world) {
+        auto settings = world.settings();
+        configure(settings);
+        world.setSettings(settings);
+      },
+      scene.world);
+  return scene;
+}
 
 // Every scene in assets/scenes, by id, sorted.
 inline std::vector<std::string> builtinSceneIds() {

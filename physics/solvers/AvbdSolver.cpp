@@ -25,12 +25,10 @@ bool isSoftRow(const Row<D>& row) {
 }
 
 // The part of the error C(x-) a hard row is asked to remove: all of an equality's, only
-// the violated part of a limit's (a slack rope, an open contact have none).
+// the violated part of a limit's (a slack rope, an open contact have none: Row.h's isSlack).
 template <int D>
 double violation(const Row<D>& row) {
-  if (row.kind == RowKind::AtMostZero) return std::max(row.C, 0.0);
-  if (row.kind == RowKind::AtLeastZero) return std::min(row.C, 0.0);
-  return row.C;
+  return isSlack(row) ? 0.0 : row.C;
 }
 
 // dC/dq of a row in one body's coordinates [linear, angular].

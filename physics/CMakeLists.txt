@@ -9,6 +9,7 @@ add_library(tether_physics
   solvers/ExactRowSolve.cpp
   solvers/GaussSeidelSolver.cpp
   solvers/RowColouring.cpp
+  solvers/SweepOrder.cpp
   solvers/JacobiSolver.cpp
   solvers/SoftStepSolver.cpp
   solvers/TreeElimination.cpp

@@ -197,7 +197,7 @@ override the scene file's, as `sandbox run`'s options do (the same names with _ 
     position_iterations  position projection's iterations
     accumulate           clamp the accumulated impulse (True) or each increment
     project_positions    direct: Newton steps onto C(x) = 0 after the positions move
-    order                Gauss-Seidel's row order: 'forward', 'reverse', 'shuffled' or 'colour'
+    order                Gauss-Seidel's and soft step's sweep order: 'forward', 'reverse', 'shuffled' or 'colour'
     seed                 the shuffled order's seed
     relaxation           Jacobi's omega, 0 to 2
     hertz, damping_ratio soft step's stiffness (Hz) and damping ratio

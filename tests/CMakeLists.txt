@@ -40,6 +40,7 @@ tether_test_suite(physics_tests
   physics/StabilityTest.cpp
   physics/BreakableTest.cpp
   physics/RowBlocksTest.cpp
+  physics/SoftStepOrderTest.cpp
 )
 target_compile_definitions(physics_tests PRIVATE TETHER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -1,9 +1,6 @@
 #include "physics/solvers/GaussSeidelSolver.h"
 
 #include <algorithm>
-#include <numeric>
-#include <sstream>
-#include <stdexcept>
 
 #include "physics/solvers/RowUpdate.h"
 
@@ -44,57 +41,21 @@ void sweepHot(std::span<HotRow<D>> hot, std::span<BodyVelocity<D>> velocities, s
 template <int D>
 void GaussSeidelSolver<D>::prepare(SolverContext<D>& context) {
   Solver<D>::prepare(context);
-  const RowOrder order = context.settings.order;
-  sweepsCompactCopy_ = order == RowOrder::Colour;
+  sweepsCompactCopy_ = context.settings.order == RowOrder::Colour;
   hotIsCurrent_ = false;  // new rows: gathered again at the first iteration
-  if (order == RowOrder::Forward) {
-    order_.clear();
-    return;
-  }
-  if (order == RowOrder::Colour) {  // coloured again only when the rows' bodies change
-    colouring_.update(context.rows, context.bodies);
-    order_.assign(colouring_.order().begin(), colouring_.order().end());
-    return;
-  }
-  order_.resize(context.rows.size());
-  std::iota(order_.begin(), order_.end(), 0);
-  if (order == RowOrder::Reverse) {
-    std::reverse(order_.begin(), order_.end());
-  } else {  // shuffled: Fisher-Yates from our own generator (std::shuffle may differ by library)
-    if (!seeded_ || seed_ != context.settings.seed) {
-      shuffle_.seed(context.settings.seed);
-      seed_ = context.settings.seed;
-      seeded_ = true;
-    }
-    for (size_t i = order_.size(); i > 1; --i) {
-      const size_t j = size_t(shuffle_() % i);
-      std::swap(order_[i - 1], order_[j]);
-    }
-  }
+  order_.update(context.settings, context.rows.size(), context.bodies, [&](std::vector<int>& pattern) {
+    RowColouring<D>::patternOf(context.rows, pattern);
+  });
 }
 
 template <int D>
 void GaussSeidelSolver<D>::saveState(std::vector<double>& out) const {
-  out.push_back(seeded_ ? 1.0 : 0.0);
-  out.push_back(double(seed_));
-  std::ostringstream words;  // the standard's text form of the engine: its state, exactly
-  words << shuffle_;
-  std::istringstream in(words.str());
-  for (unsigned long word; in >> word;) out.push_back(double(word));
+  order_.saveState(out);
 }
 
 template <int D>
 void GaussSeidelSolver<D>::restoreState(std::span<const double> in) {
-  if (in.size() != 2 + std::mt19937::state_size + 1) {
-    throw std::invalid_argument("gauss-seidel: a saved state of " + std::to_string(3 + std::mt19937::state_size) +
-                                " numbers expected");
-  }
-  seeded_ = in[0] != 0.0;
-  seed_ = unsigned(in[1]);
-  std::ostringstream words;
-  for (size_t i = 2; i < in.size(); ++i) words << (unsigned long)(in[i]) << ' ';
-  std::istringstream text(words.str());
-  text >> shuffle_;
+  order_.restoreState(in, "gauss-seidel");
 }
 
 // The compact copy of the rows and velocities (HotRow.h), from the Rows and Bodies as
@@ -103,7 +64,7 @@ template <int D>
 void GaussSeidelSolver<D>::gatherHot(SolverContext<D>& context) {
   const size_t count = context.rows.size();
   gatherVelocities<D>(context.bodies, velocities_);
-  placeRows(order_, count, positionOf_);
+  placeRows(order_.order(), count, positionOf_);
   hotRows_.resize(count);
   for (size_t i = 0; i < count; ++i) gatherHotRow<D>(context.rows, i, positionOf_, hotRows_);
   hotRowsFrom_ = context.rows.data();
@@ -114,7 +75,7 @@ void GaussSeidelSolver<D>::gatherHot(SolverContext<D>& context) {
 template <int D>
 void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
   if (context.trace || !sweepsCompactCopy_) {  // row by row on the Rows themselves
-    sweep(context, order_);
+    sweep(context, order_.order());
     hotIsCurrent_ = false;  // the Rows and Bodies moved on without the compact copy
     return;
   }
@@ -122,8 +83,8 @@ void GaussSeidelSolver<D>::iterate(SolverContext<D>& context) {
       velocitiesFrom_ != context.bodies.data() || velocities_.size() != context.bodies.size()) {
     gatherHot(context);
   }
-  if (context.settings.accumulate) sweepHot<true, D>(hotRows_, velocities_, context.rows, order_);
-  else sweepHot<false, D>(hotRows_, velocities_, context.rows, order_);
+  if (context.settings.accumulate) sweepHot<true, D>(hotRows_, velocities_, context.rows, order_.order());
+  else sweepHot<false, D>(hotRows_, velocities_, context.rows, order_.order());
   writeBackVelocities<D>(velocities_, context.bodies);
 }
 

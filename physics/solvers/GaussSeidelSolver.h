@@ -11,12 +11,12 @@
 // take back an impulse it applied too eagerly earlier in the same substep; with
 // accumulate off each increment is clamped instead, to show why that matters.
 //
-// The order of the rows is a setting: forward (scene order), reverse, shuffled (a new
-// permutation every substep from a generator seeded by the settings, so runs repeat
-// exactly), or colour (colour by colour of a graph colouring in which the rows of a
-// colour share no moving body, RowColouring.h: the rows of a colour do not wait for
-// each other's velocities). Every order converges to the same answer; how fast depends
-// on it.
+// The order of the rows is a setting (SweepOrder.h): forward (scene order), reverse,
+// shuffled (a new permutation every substep from a generator seeded by the settings, so
+// runs repeat exactly), or colour (colour by colour of a graph colouring in which the
+// rows of a colour share no moving body, RowColouring.h: the rows of a colour do not
+// wait for each other's velocities). Every order converges to the same answer; how fast
+// depends on it.
 //
 // In the colour order the sweep runs on a compact copy of the rows and velocities
 // (HotRow.h), gathered at the first iteration after prepare() and written back within
@@ -25,12 +25,11 @@
 // prepared (the direct solver's fallback) sweep the Rows themselves. Between iterations
 // the Rows and Bodies may be read, not changed.
 
-#include <random>
 #include <vector>
 
 #include "physics/solvers/HotRow.h"
-#include "physics/solvers/RowColouring.h"
 #include "physics/solvers/Solver.h"
+#include "physics/solvers/SweepOrder.h"
 
 namespace tether {
 
@@ -45,11 +44,7 @@ class GaussSeidelSolver : public Solver<D> {
   void restoreState(std::span<const double> in) override;
 
  private:
-  std::vector<int> order_;  // empty: forward
-  std::mt19937 shuffle_{1};
-  unsigned seed_ = 0;
-  bool seeded_ = false;
-  RowColouring<D> colouring_;  // the colour order's
+  SweepOrder<D> order_;
 
   // The sweep's compact copy of this substep's rows (in sweep order) and velocities.
   std::vector<HotRow<D>> hotRows_;

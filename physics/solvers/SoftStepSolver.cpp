@@ -35,13 +35,23 @@ void SoftStepSolver<D>::prepare(SolverContext<D>& context) {
     }
   }
   blocks_.build(context.rows, context.constraints);
+  const std::span<const RowBlock> blocks = blocks_.blocks();
+  order_.update(context.settings, blocks.size(), context.bodies, [&](std::vector<int>& pattern) {
+    pattern.resize(2 * blocks.size());  // a block's rows join the same two bodies
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      pattern[2 * k] = context.rows[size_t(blocks[k].first)].bodyA;
+      pattern[2 * k + 1] = context.rows[size_t(blocks[k].first)].bodyB;
+    }
+  });
 }
 
 template <int D>
 template <bool UseBias>
 void SoftStepSolver<D>::sweep(SolverContext<D>& context) {
   const bool accumulate = context.settings.accumulate;
-  for (const RowBlock& block : blocks_.blocks()) {
+  const std::span<const RowBlock> blocks = blocks_.blocks();
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    const RowBlock& block = blocks[order_.unitAt(k)];
     if (block.count == 1) {
       solveRow<UseBias>(context, size_t(block.first), accumulate);
     } else {
@@ -103,6 +113,17 @@ void SoftStepSolver<D>::iterate(SolverContext<D>& context) {
 template <int D>
 void SoftStepSolver<D>::relax(SolverContext<D>& context) {
   sweep<false>(context);
+}
+
+template <int D>
+void SoftStepSolver<D>::saveState(std::vector<double>& out) const {
+  if (order_.seeded()) order_.saveState(out);
+}
+
+template <int D>
+void SoftStepSolver<D>::restoreState(std::span<const double> in) {
+  if (in.empty()) order_ = SweepOrder<D>();  // saved before the shuffled order drew
+  else order_.restoreState(in, "soft-step");
 }
 
 template class SoftStepSolver<2>;

@@ -18,11 +18,14 @@
 // A joint's equality rows are solved together, with the joint's whole K (RowBlocks.h),
 // in both passes, as Box2D v3 solves its point joints: softened row by row, a loaded
 // joint stretches about twice as far.
+// The blocks are swept in the settings' order (SweepOrder.h), in both passes; in the
+// colour order a block takes its joint's colour, as Box2D v3 colours its joints.
 
 #include <vector>
 
 #include "physics/solvers/RowBlocks.h"
 #include "physics/solvers/Solver.h"
+#include "physics/solvers/SweepOrder.h"
 
 namespace tether {
 
@@ -35,6 +38,9 @@ class SoftStepSolver final : public Solver<D> {
   int splitImpulseIterations(const SolverSettings&) const override { return 0; }  // its own stabilisation
   int relaxIterations(const SolverSettings& settings) const override { return settings.iterations; }
   void relax(SolverContext<D>& context) override;
+  // The shuffled order's generator, once it has drawn (nothing before).
+  void saveState(std::vector<double>& out) const override;
+  void restoreState(std::span<const double> in) override;
 
  private:
   template <bool UseBias>
@@ -44,6 +50,7 @@ class SoftStepSolver final : public Solver<D> {
   template <bool UseBias>
   void solveBlock(SolverContext<D>& context, const RowBlock& block, bool accumulate);
   RowBlocks<D> blocks_;
+  SweepOrder<D> order_;  // of the blocks
   std::vector<double> massScale_, impulseScale_;  // per row: soft, or 1 and 0 for a speculative row
 };
 

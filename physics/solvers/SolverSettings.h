@@ -15,8 +15,9 @@ namespace tether {
 // Auto is each solver's own choice (Solver::automaticStabilisation): Baumgarte, and
 // split impulse for Jacobi.
 enum class Stabilisation { Auto, Baumgarte, None, Position, Split };
-// Gauss-Seidel's row order: as the scene lists the rows, the other way round, a new
-// shuffle every substep, or colour by colour of a graph colouring (RowColouring.h).
+// The sweep order of Gauss-Seidel's rows and soft step's blocks (SweepOrder.h): as the
+// scene lists them, the other way round, a new shuffle every substep, or colour by
+// colour of a graph colouring (RowColouring.h).
 enum class RowOrder { Forward, Reverse, Shuffled, Colour };
 
 // Each choice's name in scene files, on the command line and in Python.
@@ -77,8 +78,8 @@ struct SolverSettings {
   bool projectPositions = true;
   bool accumulate = true;         // clamp the accumulated lambda (off: clamp each increment);
                                   // every iterative solver but the tutorial's (RowUpdate.h)
-  RowOrder order = RowOrder::Forward;  // gauss-seidel
-  unsigned seed = 1;              // gauss-seidel, shuffled order
+  RowOrder order = RowOrder::Forward;  // gauss-seidel, soft-step
+  unsigned seed = 1;              // gauss-seidel, soft-step: the shuffled order
   double relaxation = 0.5;        // jacobi: omega, the fraction of each row's update applied
   double hertz = 60.0;            // soft-step: stiffness of the soft constraint
   double dampingRatio = 2.0;      // soft-step: its damping ratio zeta (Box2D v3's joint default)

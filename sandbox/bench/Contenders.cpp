@@ -30,6 +30,7 @@ std::vector<Contender> allContenders() {
   std::vector<Contender> contenders;
   for (const std::string& solver : availableSolvers()) contenders.push_back({solver, "tether", solver, false, ""});
   contenders.push_back({"gauss-seidel-colour", "tether", "gauss-seidel", false, "colour"});
+  contenders.push_back({"soft-step-colour", "tether", "soft-step", false, "colour"});
   contenders.push_back({"box2d", "box2d 2.4.1", "sequential impulse", true, ""});
   contenders.push_back({"bullet-si", "bullet 3.24", "sequential impulse", true, ""});
   contenders.push_back({"bullet-mlcp", "bullet 3.24", "mlcp dantzig", true, ""});
@@ -71,7 +72,7 @@ std::vector<Effort> effortSweep(const Contender& c, bool quick) {
     }
     return efforts;
   }
-  if (c.id == "soft-step") {  // Box2D v3 runs 4 substeps of 1 iteration (and 1 relax)
+  if (c.solver == "soft-step") {  // Box2D v3 runs 4 substeps of 1 iteration (and 1 relax)
     return grid(quick ? std::vector<int>{1, 4} : std::vector<int>{1, 2, 4, 8, 16, 32},
                 quick ? std::vector<int>{1, 4} : std::vector<int>{1, 4, 16}, 0);
   }
@@ -95,7 +96,7 @@ std::vector<Effort> effortSweep(const Contender& c, bool quick) {
 
 Effort everydayEffort(const Contender& c) {
   if (substepsOnly(c)) return {1, 1, 0};
-  if (c.id == "soft-step") return {1, 4, 0};
+  if (c.solver == "soft-step") return {1, 4, 0};
   if (c.id == "xpbd") return {1, 8, 0};
   if (c.id == "position-projection" || c.id == "box2d") return {8, 1, 3};
   return {8, 1, 0};

@@ -3,8 +3,9 @@
 // effort each is run at.
 //
 // A contender is one engine with one solver. Tether's solvers are named as on the
-// command line (gauss-seidel, direct, ...), and gauss-seidel-colour is Gauss-Seidel in
-// the colour order (RowColouring.h); the peers as
+// command line (gauss-seidel, direct, ...); gauss-seidel-colour and soft-step-colour
+// sweep in the colour order (RowColouring.h; soft step then sweeps as Box2D v3 does);
+// the peers as
 //   box2d             Box2D 2.4.1, sequential impulse with velocity and position iterations
 //   bullet-si         Bullet 3.24, btSequentialImpulseConstraintSolver
 //   bullet-mlcp       Bullet 3.24, btMLCPSolver with btDantzigSolver (a direct LCP solve)
@@ -21,7 +22,7 @@ struct Contender {
   std::string engine;  // "tether", "box2d 2.4.1", "bullet 3.24"
   std::string solver;  // the engine's solver
   bool peer = false;
-  std::string order;   // Tether's Gauss-Seidel: the row order ("": the scene's)
+  std::string order;   // Tether's Gauss-Seidel and soft step: the sweep order ("": the scene's)
 };
 
 // Tether's solvers, then every peer the bench knows (built or not).

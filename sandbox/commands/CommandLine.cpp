@@ -43,7 +43,7 @@ void addSimulation(CLI::App& command, RawSimulation& o, bool withDuration) {
   command.add_option("--project-positions", o.projectPositions,
                      "Direct solver: Newton steps onto C(x) = 0 after the positions move: on or off")
       ->check(CLI::IsMember({"on", "off"}));
-  command.add_option("--order", v.order, "Gauss-Seidel row order: forward, reverse, shuffled or colour")
+  command.add_option("--order", v.order, "Gauss-Seidel's and soft step's sweep order: forward, reverse, shuffled or colour")
       ->check(CLI::IsMember({"forward", "reverse", "shuffled", "colour"}));
   command.add_option("--seed", v.seed, "Seed of the shuffled order");
   command.add_option("--relaxation", v.relaxation, "Jacobi relaxation omega, 0 to 2");

@@ -69,7 +69,9 @@ World<2> hangingGrid(int side, int iterations) {
 }
 
 // The rows of every colour share no moving body; every row is in the order once, the
-// colours in increasing order, each colour's rows in row order.
+// colours in increasing order, each colour's rows in row order; colourCount() colours
+// hold rows; and (Box2D's two ranges) every row with one moving body comes after every
+// row between two moving bodies.
 void expectProperColouring(const World<2>& world, const std::string& what) {
   RowColouring<2> colouring;
   ASSERT_TRUE(colouring.update(world.rows(), world.bodies()));
@@ -78,21 +80,28 @@ void expectProperColouring(const World<2>& world, const std::string& what) {
   ASSERT_EQ(order.size(), world.rows().size()) << what;
   std::set<int> seen(order.begin(), order.end());
   EXPECT_EQ(seen.size(), order.size()) << what;
-  std::vector<std::set<int>> bodiesOfColour(size_t(colouring.colourCount()));
+  std::vector<std::set<int>> bodiesOfColour(size_t(RowColouring<2>::maxColours));
+  std::set<int> coloursUsed;
+  bool pinSeen = false;  // a row with one moving body swept already
   for (size_t k = 0; k < order.size(); ++k) {
     const int colour = colouring.colourOf(size_t(order[k]));
-    ASSERT_LT(colour, colouring.colourCount()) << what;
+    ASSERT_LT(colour, RowColouring<2>::maxColours) << what;
+    coloursUsed.insert(colour);
     if (k > 0) {
       const int before = colouring.colourOf(size_t(order[k - 1]));
       EXPECT_TRUE(before < colour || (before == colour && order[k - 1] < order[k])) << what;
     }
     const Row<2>& row = world.rows()[size_t(order[k])];
+    const bool onePinned = world.bodies()[size_t(row.bodyA)].isStatic() != world.bodies()[size_t(row.bodyB)].isStatic();
+    EXPECT_TRUE(onePinned || !pinSeen) << what << ": row " << order[k] << " between moving bodies after a pinned row";
+    pinSeen = pinSeen || onePinned;
     for (int body : {row.bodyA, row.bodyB}) {
       if (world.bodies()[size_t(body)].isStatic()) continue;
       EXPECT_TRUE(bodiesOfColour[size_t(colour)].insert(body).second)
           << what << ": body " << body << " twice in colour " << colour;
     }
   }
+  EXPECT_EQ(int(coloursUsed.size()), colouring.colourCount()) << what;
   // Unchanged rows keep their colouring.
   EXPECT_FALSE(colouring.update(world.rows(), world.bodies())) << what;
 }
@@ -103,7 +112,7 @@ TEST(RowColouring, RowsOfAColourShareNoMovingBody) {
   expectProperColouring(chain, "chain");
   RowColouring<2> chainColouring;
   chainColouring.update(chain.rows(), chain.bodies());
-  EXPECT_EQ(chainColouring.colourCount(), 2);  // rods alternate
+  EXPECT_EQ(chainColouring.colourCount(), 3);  // rods alternate, the pin to the root its own
 
   World<2> tree = hangingTree(5);
   tree.step();

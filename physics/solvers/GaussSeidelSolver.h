@@ -44,7 +44,7 @@ class GaussSeidelSolver : public Solver<D> {
   void restoreState(std::span<const double> in) override;
 
  private:
-  SweepOrder<D> order_;
+  SweepOrder<D> order_{PinnedUnits::LowestColour};
 
   // The sweep's compact copy of this substep's rows (in sweep order) and velocities.
   std::vector<HotRow<D>> hotRows_;

@@ -40,9 +40,10 @@ bool RowColouring<D>::update(std::span<const int> pattern, std::span<const Body<
     const int a = isStatic_[size_t(pattern_[2 * i])] ? -1 : pattern_[2 * i];
     const int b = isStatic_[size_t(pattern_[2 * i + 1])] ? -1 : pattern_[2 * i + 1];
     const std::uint64_t taken = (a >= 0 ? taken_[size_t(a)] : 0) | (b >= 0 ? taken_[size_t(b)] : 0);
-    // Two moving bodies: the lowest free colour (the lowest zero bit). One: the highest
-    // (the highest zero bit). maxColours when every bit is taken.
-    const int colour = a >= 0 && b >= 0 ? std::countr_one(taken) : taken == ~std::uint64_t(0) ? overflow : maxColours - 1 - std::countl_one(taken);
+    // The lowest free colour (the lowest zero bit); a pinned unit under LastColours the
+    // highest (the highest zero bit). maxColours when every bit is taken.
+    const bool last = pinned_ == PinnedUnits::LastColours && (a < 0 || b < 0);
+    const int colour = !last ? std::countr_one(taken) : taken == ~std::uint64_t(0) ? overflow : maxColours - 1 - std::countl_one(taken);
     colour_[i] = colour;
     if (colour == overflow) {
       ++overflowCount_;

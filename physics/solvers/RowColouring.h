@@ -9,12 +9,15 @@
 // What is coloured is a list of units, each joining two bodies: Gauss-Seidel's rows, or
 // soft step's blocks (a joint's rows solved together, RowBlocks.h).
 //
-// Greedy, in unit order, with Box2D's two ranges: a unit between two moving bodies
-// takes the lowest colour that neither body has yet; a unit with one moving body (a
-// pin to the ground, a contact with a static floor) the highest colour that body has
-// not, so it is swept after the moving pairs and has the last word (Box2D: "higher
-// priority than dyn-dyn constraints"). A static body does not count: its velocity never
-// changes. Each body keeps the colours it has as the bits of one word; a unit whose
+// Greedy, in unit order: a unit takes the lowest colour that neither of its moving
+// bodies has yet (a static body does not count: its velocity never changes). With
+// PinnedUnits::Last, Box2D's two ranges: a unit with one moving body (a pin to the
+// ground, a contact with a static floor) takes the highest colour that body has not, so
+// it is swept after the moving pairs and has the last word (Box2D: "higher priority
+// than dyn-dyn constraints"). Soft step colours its joints so, and then sweeps as Box2D
+// v3 does. Gauss-Seidel keeps the lowest colour for every row: on the bridges tried (P4,
+// the crate bridge, the SI rope bridge) neither rule converged further at every effort.
+// Each body keeps the colours it has as the bits of one word; a unit whose
 // bodies have all maxColours taken goes to an overflow group after the colours, whose
 // units may share bodies (Box2D's overflow constraints; swept in order, they are still
 // Gauss-Seidel).
@@ -31,9 +34,15 @@
 
 namespace tether {
 
+// Where a unit with one moving body goes: the lowest free colour, as every unit, or
+// the highest (after the units between two moving bodies), as Box2D v3.
+enum class PinnedUnits { LowestColour, LastColours };
+
 template <int D>
 class RowColouring {
  public:
+  explicit RowColouring(PinnedUnits pinned = PinnedUnits::LowestColour) : pinned_(pinned) {}
+
   static constexpr int maxColours = 64;  // bits of a body's word; overflow beyond
   static constexpr int overflow = maxColours;
 
@@ -65,6 +74,7 @@ class RowColouring {
   int colourCount_ = 0;
   int overflowCount_ = 0;
   bool coloured_ = false;
+  PinnedUnits pinned_;
 };
 
 }  // namespace tether

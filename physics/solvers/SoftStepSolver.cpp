@@ -122,7 +122,7 @@ void SoftStepSolver<D>::saveState(std::vector<double>& out) const {
 
 template <int D>
 void SoftStepSolver<D>::restoreState(std::span<const double> in) {
-  if (in.empty()) order_ = SweepOrder<D>();  // saved before the shuffled order drew
+  if (in.empty()) order_.forgetShuffle();  // saved before the shuffled order drew
   else order_.restoreState(in, "soft-step");
 }
 

@@ -19,7 +19,8 @@
 // in both passes, as Box2D v3 solves its point joints: softened row by row, a loaded
 // joint stretches about twice as far.
 // The blocks are swept in the settings' order (SweepOrder.h), in both passes; in the
-// colour order a block takes its joint's colour, as Box2D v3 colours its joints.
+// colour order a block takes its joint's colour as Box2D v3 colours its joints (pins to
+// static bodies last), and soft step then follows Box2D v3's own runs.
 
 #include <vector>
 
@@ -50,7 +51,7 @@ class SoftStepSolver final : public Solver<D> {
   template <bool UseBias>
   void solveBlock(SolverContext<D>& context, const RowBlock& block, bool accumulate);
   RowBlocks<D> blocks_;
-  SweepOrder<D> order_;  // of the blocks
+  SweepOrder<D> order_{PinnedUnits::LastColours};  // of the blocks; pins last, as Box2D v3
   std::vector<double> massScale_, impulseScale_;  // per row: soft, or 1 and 0 for a speculative row
 };
 

@@ -8,7 +8,8 @@
 //             the settings' `seed`, so runs repeat exactly; its state is saved with the
 //             world's (saveState), so a resumed run draws the same permutations
 //   colour    colour by colour of a graph colouring (RowColouring.h): units of a colour
-//             share no moving body, as Box2D v3 sweeps its constraint graph
+//             share no moving body, as Box2D v3 sweeps its constraint graph (the units
+//             with one moving body at the lowest free colour or last, as the solver asks)
 //
 // Every order converges to the same answer; how fast depends on it.
 
@@ -24,6 +25,9 @@ namespace tether {
 template <int D>
 class SweepOrder {
  public:
+  // pinned: where the colour order puts units with one moving body (RowColouring.h).
+  explicit SweepOrder(PinnedUnits pinned) : colouring_(pinned) {}
+
   // This substep's order of `count` units. fillPattern(std::vector<int>&) writes each
   // unit's two bodies (bodyA, bodyB per unit); it is called for the colour order only.
   template <class FillPattern>
@@ -43,6 +47,7 @@ class SweepOrder {
 
   // The shuffled order's generator: whether seeded, the seed, the Mersenne twister's words.
   bool seeded() const { return seeded_; }
+  void forgetShuffle() { seeded_ = false; }  // the next shuffled substep seeds afresh
   void saveState(std::vector<double>& out) const;
   void restoreState(std::span<const double> in, const char* solverName);
 

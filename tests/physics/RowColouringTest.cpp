@@ -70,10 +70,10 @@ World<2> hangingGrid(int side, int iterations) {
 
 // The rows of every colour share no moving body; every row is in the order once, the
 // colours in increasing order, each colour's rows in row order; colourCount() colours
-// hold rows; and (Box2D's two ranges) every row with one moving body comes after every
-// row between two moving bodies.
-void expectProperColouring(const World<2>& world, const std::string& what) {
-  RowColouring<2> colouring;
+// hold rows; and with PinnedUnits::LastColours (Box2D's two ranges) every row with one
+// moving body comes after every row between two moving bodies.
+void expectProperColouring(const World<2>& world, const std::string& what, PinnedUnits pinned) {
+  RowColouring<2> colouring(pinned);
   ASSERT_TRUE(colouring.update(world.rows(), world.bodies()));
   EXPECT_EQ(colouring.overflowCount(), 0) << what;
   const auto order = colouring.order();
@@ -93,7 +93,9 @@ void expectProperColouring(const World<2>& world, const std::string& what) {
     }
     const Row<2>& row = world.rows()[size_t(order[k])];
     const bool onePinned = world.bodies()[size_t(row.bodyA)].isStatic() != world.bodies()[size_t(row.bodyB)].isStatic();
-    EXPECT_TRUE(onePinned || !pinSeen) << what << ": row " << order[k] << " between moving bodies after a pinned row";
+    if (pinned == PinnedUnits::LastColours) {
+      EXPECT_TRUE(onePinned || !pinSeen) << what << ": row " << order[k] << " between moving bodies after a pinned row";
+    }
     pinSeen = pinSeen || onePinned;
     for (int body : {row.bodyA, row.bodyB}) {
       if (world.bodies()[size_t(body)].isStatic()) continue;
@@ -109,18 +111,22 @@ void expectProperColouring(const World<2>& world, const std::string& what) {
 TEST(RowColouring, RowsOfAColourShareNoMovingBody) {
   World<2> chain = testing::hangingChain<2>(30, 0.5, 1.0, colourSettings(8));
   chain.step();
-  expectProperColouring(chain, "chain");
+  for (PinnedUnits pinned : {PinnedUnits::LowestColour, PinnedUnits::LastColours}) expectProperColouring(chain, "chain", pinned);
   RowColouring<2> chainColouring;
   chainColouring.update(chain.rows(), chain.bodies());
-  EXPECT_EQ(chainColouring.colourCount(), 3);  // rods alternate, the pin to the root its own
+  EXPECT_EQ(chainColouring.colourCount(), 2);  // rods alternate
+  RowColouring<2> pinsLast(PinnedUnits::LastColours);
+  pinsLast.update(chain.rows(), chain.bodies());
+  EXPECT_EQ(pinsLast.colourCount(), 3);  // and the pin to the root has a colour of its own
+  EXPECT_EQ(pinsLast.order().back(), 0);
 
   World<2> tree = hangingTree(5);
   tree.step();
-  expectProperColouring(tree, "tree");
+  for (PinnedUnits pinned : {PinnedUnits::LowestColour, PinnedUnits::LastColours}) expectProperColouring(tree, "tree", pinned);
 
   World<2> grid = hangingGrid(6, 8);
   grid.step();
-  expectProperColouring(grid, "grid");
+  for (PinnedUnits pinned : {PinnedUnits::LowestColour, PinnedUnits::LastColours}) expectProperColouring(grid, "grid", pinned);
 
   for (const char* id : {"crate_bridge", "newtons_cradle", "windmill"}) {
     Scene scene = testing::loadBuiltinScene(id);
@@ -131,7 +137,7 @@ TEST(RowColouring, RowsOfAColourShareNoMovingBody) {
             if (std::string(id) == "crate_bridge") {
               EXPECT_FALSE(world.contacts().empty()) << id;
             }
-            expectProperColouring(world, id);
+            for (PinnedUnits pinned : {PinnedUnits::LowestColour, PinnedUnits::LastColours}) expectProperColouring(world, id, pinned);
           }
         },
         scene.world);

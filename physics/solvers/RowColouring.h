@@ -11,13 +11,13 @@
 //
 // Greedy, in unit order: a unit takes the lowest colour that neither of its moving
 // bodies has yet (a static body does not count: its velocity never changes). With
-// PinnedUnits::Last, Box2D's two ranges: a unit with one moving body (a pin to the
-// ground, a contact with a static floor) takes the highest colour that body has not, so
-// it is swept after the moving pairs and has the last word (Box2D: "higher priority
-// than dyn-dyn constraints"). Soft step colours its joints so, and then sweeps as Box2D
-// v3 does. Gauss-Seidel keeps the lowest colour for every row: on the bridges tried (P4,
-// the crate bridge, the SI rope bridge) neither rule converged further at every effort.
-// Each body keeps the colours it has as the bits of one word; a unit whose
+// PinnedUnits::LastColours, Box2D's two ranges: a unit with one moving body (a pin to
+// the ground, a contact with a static floor) takes the highest colour that body has
+// not, so it is swept after the moving pairs and has the last word (Box2D: "higher
+// priority than dyn-dyn constraints"). Soft step colours its joints so, and then sweeps
+// as Box2D v3 does. Gauss-Seidel keeps the lowest colour for every row: on the bridges
+// tried (P4, the crate bridge, the SI rope bridge) neither rule converged further at
+// every effort. Each body keeps the colours it has as the bits of one word; a unit whose
 // bodies have all maxColours taken goes to an overflow group after the colours, whose
 // units may share bodies (Box2D's overflow constraints; swept in order, they are still
 // Gauss-Seidel).

@@ -20,7 +20,8 @@
 // joint stretches about twice as far.
 // The blocks are swept in the settings' order (SweepOrder.h), in both passes; in the
 // colour order a block takes its joint's colour as Box2D v3 colours its joints (pins to
-// static bodies last), and soft step then follows Box2D v3's own runs.
+// static bodies last), and soft step then follows Box2D v3's own runs. (Shuffled: the
+// relax pass, prepared again at the moved poses, draws a permutation of its own.)
 
 #include <vector>
 

@@ -12,12 +12,12 @@ namespace tether {
 
 namespace {
 
-using Vec = Eigen::Vector2d;
+using Vec2 = Eigen::Vector2d;
 
-double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Whether p lies strictly inside the triangle (a, b, c), either winding.
-bool insideTriangle(const Vec& p, const Vec& a, const Vec& b, const Vec& c) {
+bool insideTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
   const double d1 = cross(b - a, p - a), d2 = cross(c - b, p - b), d3 = cross(a - c, p - c);
   return (d1 > 0 && d2 > 0 && d3 > 0) || (d1 < 0 && d2 < 0 && d3 < 0);
 }
@@ -34,7 +34,7 @@ NinjaRope::NinjaRope(World<2>& world, NinjaRopeSettings settings) : settings_(st
   pivot.helper = true;
   pivot.makeStatic();
   pivotBody_ = world.addBody(std::move(pivot));
-  auto rope = std::make_unique<RopeConstraint<2>>("ninja_rope", pivotBody_, worm_, Vec::Zero(), Vec::Zero(), settings_.maxLength);
+  auto rope = std::make_unique<RopeConstraint<2>>("ninja_rope", pivotBody_, worm_, Vec2::Zero(), Vec2::Zero(), settings_.maxLength);
   rope->setAttached(false);
   rope->setCollideConnected(true);  // the pivot body does not collide; the worm still meets girders
   rope_ = static_cast<RopeConstraint<2>*>(&world.addConstraint(std::move(rope)));
@@ -44,7 +44,7 @@ NinjaRope::NinjaRope(World<2>& world, NinjaRopeSettings settings) : settings_(st
 
 void NinjaRope::saveState(std::vector<double>& out) const {
   out.push_back(double(pivots_.size()));
-  for (const Vec& p : pivots_) out.insert(out.end(), {p.x(), p.y()});
+  for (const Vec2& p : pivots_) out.insert(out.end(), {p.x(), p.y()});
   out.push_back(double(bendSigns_.size()));
   for (int sign : bendSigns_) out.push_back(sign);
   out.push_back(double(pivotBodies_.size()));
@@ -78,11 +78,11 @@ void NinjaRope::restoreState(World<2>& world, std::span<const double> in) {
   reelSpeed_ = in[k++];
   swing_ = in[k++];
   nextAction_ = size_t(in[k++]);
-  wormBefore_ = Vec(in[k], in[k + 1]);
+  wormBefore_ = Vec2(in[k], in[k + 1]);
   k += 2;
   wrapsMade_ = int(in[k++]);
   unwrapsMade_ = int(in[k++]);
-  aim_ = Vec(in[k], in[k + 1]);
+  aim_ = Vec2(in[k], in[k + 1]);
   k += 2;
   releasesByExplosion_ = int(in[k++]);
 }
@@ -110,23 +110,23 @@ void NinjaRope::runTimeline(World<2>& world) {
   }
 }
 
-void NinjaRope::setAim(const Vec& aim) {
+void NinjaRope::setAim(const Vec2& aim) {
   if (aim.norm() > 0.0 && aim.allFinite()) aim_ = aim.normalized();
 }
 
-std::optional<Vec> NinjaRope::aimedPoint(const World<2>& world) const {
+std::optional<Vec2> NinjaRope::aimedPoint(const World<2>& world) const {
   const auto hit = rayCast<2>(world.bodies(), world.bodies()[size_t(worm_)].position, aim_, settings_.maxLength, worm_, true);
   if (!hit) return std::nullopt;
   return hit->point;
 }
 
-bool NinjaRope::fire(World<2>& world, const Vec& aim) {
+bool NinjaRope::fire(World<2>& world, const Vec2& aim) {
   if (!(aim.norm() > 0.0)) return false;
   setAim(aim);
-  const Vec from = world.bodies()[size_t(worm_)].position;
+  const Vec2 from = world.bodies()[size_t(worm_)].position;
   const auto hit = rayCast<2>(world.bodies(), from, aim_, settings_.maxLength, worm_, true);
   if (!hit) return false;
-  pivots_.assign(1, Vec(hit->point + cornerOffset * hit->normal));
+  pivots_.assign(1, Vec2(hit->point + cornerOffset * hit->normal));
   pivotBodies_.assign(1, hit->body);
   bendSigns_.clear();
   fixedLength_ = 0.0;
@@ -145,7 +145,7 @@ void NinjaRope::release() {
   reelSpeed_ = 0.0;
 }
 
-void NinjaRope::setFreeSegment(const Vec& pivot, double maxLength) {
+void NinjaRope::setFreeSegment(const Vec2& pivot, double maxLength) {
   rope_->setAnchorA(pivot);  // the pivot body sits at the origin, unrotated: local = world
   rope_->setMaxLength(maxLength);
 }
@@ -165,7 +165,7 @@ void NinjaRope::reel(double h) {
 }
 
 void NinjaRope::wrapAndUnwrap(std::span<const Body<2>> bodies) {
-  const Vec worm = bodies[size_t(worm_)].position;
+  const Vec2 worm = bodies[size_t(worm_)].position;
   // Unwrap first (the worm came back round the last corner), then wrap on any corner
   // the free segment swept across since the last step; a few of each per step at most.
   // A step that unwrapped does not wrap: the worm has just swung back across that line.
@@ -174,10 +174,10 @@ void NinjaRope::wrapAndUnwrap(std::span<const Body<2>> bodies) {
   for (int k = 0; unwrapped == 0 && k < 4 && wrapOne(bodies, wormBefore_, worm); ++k) {}
 }
 
-bool NinjaRope::unwrapOne(const Vec& worm) {
+bool NinjaRope::unwrapOne(const Vec2& worm) {
   if (pivots_.size() < 2) return false;
-  const Vec& corner = pivots_.back();
-  const Vec& previous = pivots_[pivots_.size() - 2];
+  const Vec2& corner = pivots_.back();
+  const Vec2& previous = pivots_[pivots_.size() - 2];
   const double bend = cross(corner - previous, worm - corner);
   if (bend * bendSigns_.back() > 0.0) return false;  // still bent the way it wrapped
   const double segment = (corner - previous).norm();
@@ -190,19 +190,19 @@ bool NinjaRope::unwrapOne(const Vec& worm) {
   return true;
 }
 
-bool NinjaRope::wrapOne(std::span<const Body<2>> bodies, const Vec& before, const Vec& after) {
-  const Vec pivot = pivots_.back();
+bool NinjaRope::wrapOne(std::span<const Body<2>> bodies, const Vec2& before, const Vec2& after) {
+  const Vec2 pivot = pivots_.back();
   // The corner the rope meets first as it turns about the pivot from `before`: the one
   // at the smallest angle from the old rope direction.
-  std::optional<Vec> best;
+  std::optional<Vec2> best;
   int bestBody = -1;
   double bestAngle = 0.0;
-  const Vec from = before - pivot;
+  const Vec2 from = before - pivot;
   for (size_t b = 0; b < bodies.size(); ++b) {
     const Body<2>& body = bodies[b];
     if (!body.isStatic() || !body.collides) continue;
     // Just outside each corner, so the rope line clears the ground on both sides of it.
-    forEachConvexCorner(body, cornerOffset, [&](const Vec& corner) {
+    forEachConvexCorner(body, cornerOffset, [&](const Vec2& corner) {
       if ((corner - pivot).norm() < 10.0 * cornerOffset) return;  // the pivot's own corner
       if (!insideTriangle(corner, pivot, before, after)) return;
       const double angle = std::abs(std::atan2(cross(from, corner - pivot), from.dot(corner - pivot)));
@@ -224,7 +224,7 @@ bool NinjaRope::wrapOne(std::span<const Body<2>> bodies, const Vec& before, cons
   return true;
 }
 
-int NinjaRope::explode(World<2>& world, const Vec& centre, double radius) {
+int NinjaRope::explode(World<2>& world, const Vec2& centre, double radius) {
   Terrain* terrain = findTerrain(world);
   if (!terrain) return 0;
   const int removed = terrain->carve(world, centre, radius);
@@ -234,8 +234,8 @@ int NinjaRope::explode(World<2>& world, const Vec& centre, double radius) {
 
 // The side the rope bends to at wrap pivot k: the sign of the turn from the segment
 // into the pivot to the segment out of it (towards the next pivot, or the worm).
-int NinjaRope::bendSign(size_t k, const Vec& worm) const {
-  const Vec& next = k + 1 < pivots_.size() ? pivots_[k + 1] : worm;
+int NinjaRope::bendSign(size_t k, const Vec2& worm) const {
+  const Vec2& next = k + 1 < pivots_.size() ? pivots_[k + 1] : worm;
   return cross(pivots_[k] - pivots_[k - 1], next - pivots_[k]) >= 0.0 ? 1 : -1;
 }
 
@@ -261,7 +261,7 @@ void NinjaRope::letGoOfLostGround(const World<2>& world) {
     dropped = true;
   }
   if (!dropped) return;
-  const Vec worm = world.bodies()[size_t(worm_)].position;
+  const Vec2 worm = world.bodies()[size_t(worm_)].position;
   fixedLength_ = 0.0;
   bendSigns_.clear();
   for (size_t k = 1; k < pivots_.size(); ++k) {

@@ -15,12 +15,6 @@ void RowColouring<D>::patternOf(std::span<const Row<D>> rows, std::vector<int>& 
 }
 
 template <int D>
-bool RowColouring<D>::update(std::span<const Row<D>> rows, std::span<const Body<D>> bodies) {
-  patternOf(rows, rowPattern_);
-  return update(std::span<const int>(rowPattern_), bodies);
-}
-
-template <int D>
 bool RowColouring<D>::update(std::span<const int> pattern, std::span<const Body<D>> bodies) {
   // The pattern: the bodies of every unit, and which bodies are static.
   bool same = coloured_ && std::ranges::equal(pattern_, pattern) && isStatic_.size() == bodies.size();

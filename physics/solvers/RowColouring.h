@@ -50,9 +50,7 @@ class RowColouring {
   // none); returns whether it did. pattern holds each unit's two bodies (bodyA, bodyB,
   // then the next unit's). No allocation once the capacities are reached.
   bool update(std::span<const int> pattern, std::span<const Body<D>> bodies);
-  // The same for rows, one unit each.
-  bool update(std::span<const Row<D>> rows, std::span<const Body<D>> bodies);
-  // The rows' pattern: each row's bodyA and bodyB.
+  // The pattern of rows, one unit each: each row's bodyA and bodyB.
   static void patternOf(std::span<const Row<D>> rows, std::vector<int>& pattern);
 
   // Every unit's index once, colour by colour (the overflow group last), each colour's
@@ -65,7 +63,6 @@ class RowColouring {
 
  private:
   std::vector<int> pattern_;          // per unit: bodyA, bodyB
-  std::vector<int> rowPattern_;       // scratch: the rows' pattern
   std::vector<char> isStatic_;        // per body
   std::vector<int> colour_;           // per unit
   std::vector<std::uint64_t> taken_;  // per body: the colours its units have, as bits

@@ -28,6 +28,13 @@ WorldSettings<2> colourSettings(int iterations) {
   return settings;
 }
 
+// Colours the rows (one unit each, as Gauss-Seidel's sweep does); whether it coloured again.
+bool colourRows(RowColouring<2>& colouring, std::span<const Row<2>> rows, std::span<const Body<2>> bodies) {
+  std::vector<int> pattern;
+  RowColouring<2>::patternOf(rows, pattern);
+  return colouring.update(std::span<const int>(pattern), bodies);
+}
+
 // A binary tree of point masses on rods hanging from a static root, `depth` levels.
 World<2> hangingTree(int depth) {
   World<2> world(colourSettings(8));
@@ -74,7 +81,7 @@ World<2> hangingGrid(int side, int iterations) {
 // moving body comes after every row between two moving bodies.
 void expectProperColouring(const World<2>& world, const std::string& what, PinnedUnits pinned) {
   RowColouring<2> colouring(pinned);
-  ASSERT_TRUE(colouring.update(world.rows(), world.bodies()));
+  ASSERT_TRUE(colourRows(colouring, world.rows(), world.bodies()));
   EXPECT_EQ(colouring.overflowCount(), 0) << what;
   const auto order = colouring.order();
   ASSERT_EQ(order.size(), world.rows().size()) << what;
@@ -105,7 +112,7 @@ void expectProperColouring(const World<2>& world, const std::string& what, Pinne
   }
   EXPECT_EQ(int(coloursUsed.size()), colouring.colourCount()) << what;
   // Unchanged rows keep their colouring.
-  EXPECT_FALSE(colouring.update(world.rows(), world.bodies())) << what;
+  EXPECT_FALSE(colourRows(colouring, world.rows(), world.bodies())) << what;
 }
 
 TEST(RowColouring, RowsOfAColourShareNoMovingBody) {
@@ -113,10 +120,10 @@ TEST(RowColouring, RowsOfAColourShareNoMovingBody) {
   chain.step();
   for (PinnedUnits pinned : {PinnedUnits::LowestColour, PinnedUnits::LastColours}) expectProperColouring(chain, "chain", pinned);
   RowColouring<2> chainColouring;
-  chainColouring.update(chain.rows(), chain.bodies());
+  colourRows(chainColouring, chain.rows(), chain.bodies());
   EXPECT_EQ(chainColouring.colourCount(), 2);  // rods alternate
   RowColouring<2> pinsLast(PinnedUnits::LastColours);
-  pinsLast.update(chain.rows(), chain.bodies());
+  colourRows(pinsLast, chain.rows(), chain.bodies());
   EXPECT_EQ(pinsLast.colourCount(), 3);  // and the pin to the root has a colour of its own
   EXPECT_EQ(pinsLast.order().back(), 0);
 
@@ -151,15 +158,15 @@ TEST(RowColouring, ColoursAgainWhenTheRowsBodiesChange) {
   std::vector<Row<2>> rows(chain.rows().begin(), chain.rows().end());
   std::vector<Body<2>> bodies(chain.bodies().begin(), chain.bodies().end());
   RowColouring<2> colouring;
-  EXPECT_TRUE(colouring.update(rows, bodies));
-  EXPECT_FALSE(colouring.update(rows, bodies));
+  EXPECT_TRUE(colourRows(colouring, rows, bodies));
+  EXPECT_FALSE(colourRows(colouring, rows, bodies));
   rows[3].bodyB = 1;  // row 3 now joins bodies 3 and 1
-  EXPECT_TRUE(colouring.update(rows, bodies));
-  EXPECT_FALSE(colouring.update(rows, bodies));
+  EXPECT_TRUE(colourRows(colouring, rows, bodies));
+  EXPECT_FALSE(colourRows(colouring, rows, bodies));
   bodies[2].makeStatic();
-  EXPECT_TRUE(colouring.update(rows, bodies));
+  EXPECT_TRUE(colourRows(colouring, rows, bodies));
   rows.pop_back();  // a row gone
-  EXPECT_TRUE(colouring.update(rows, bodies));
+  EXPECT_TRUE(colourRows(colouring, rows, bodies));
 }
 
 // ||lambda - exact|| / ||exact|| after each of `iterations` colour-order iterations of
